@@ -1,0 +1,5 @@
+file(GLOB mesh_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softgrain_mesh ${mesh_sources})
+add_library(softgrain::mesh ALIAS softgrain_mesh)
+target_include_directories(softgrain_mesh PUBLIC ${CMAKE_SOURCE_DIR}/libraries)
+target_link_libraries(softgrain_mesh PUBLIC Eigen3::Eigen)

@@ -1,0 +1,6 @@
+file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softgrain_core ${core_sources})
+add_library(softgrain::core ALIAS softgrain_core)
+target_include_directories(softgrain_core PUBLIC ${CMAKE_SOURCE_DIR}/libraries)
+target_link_libraries(softgrain_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+set_source_files_properties(Application.cpp PROPERTIES COMPILE_DEFINITIONS "SOFTGRAIN_VERSION=\"${SOFTGRAIN_GIT_VERSION}\"")

@@ -1,0 +1,114 @@
+#pragma once
+// The per-contact Hertz-Mindlin force, shared by particle-particle and particle-wall contacts.
+// Templated on the sub-models so that the force loops, which dispatch once per sweep, get a
+// fully inlined kernel.
+#include "dem/ContactModel.hpp"
+#include "dem/EffectiveProperties.hpp"
+#include "dem/Vec3.hpp"
+
+#include <cmath>
+#include <type_traits>
+
+namespace softgrain::dem {
+
+// Kinematics of one contact as seen from particle i.
+struct ContactPoint {
+    Vec3 normal;                  // unit, from the other body towards particle i
+    double overlap = 0.0;         // delta > 0
+    double effectiveRadius = 0.0; // R*
+    double effectiveMass = 0.0;   // m*
+    Vec3 relativeVelocity;        // velocity of i's material point at the contact minus the other's
+    Vec3 relativeAngularVelocity; // w_i - w_other (rolling resistance only)
+};
+
+struct ContactResponse {
+    Vec3 force;           // total force on i (normal + tangential), acting at the contact point
+    Vec3 tangentialForce; // its tangential part, for the torque
+    Vec3 rollingTorque;   // extra torque on i from rolling resistance
+    double normalForce = 0.0; // signed normal component (elastic + damping)
+    double elasticEnergy = 0.0; // normal Hertz energy 8/15 E* sqrt(R*) delta^(5/2), for energy checks
+};
+
+// Rotates the stored tangential displacement into the current tangent plane keeping its length
+// (the contact frame turns with the pair), so that a rigid rotation of the pair does not
+// change the spring force.
+inline void rotateIntoTangentPlane(Vec3& shear, const Vec3& normal)
+{
+    const double lengthBefore2 = squaredNorm(shear);
+    if (lengthBefore2 == 0.0)
+        return;
+    shear -= dot(shear, normal) * normal;
+    const double lengthAfter2 = squaredNorm(shear);
+    if (lengthAfter2 > 0.0)
+        shear *= std::sqrt(lengthBefore2 / lengthAfter2);
+}
+
+template <class Damping, class Tangential, class Rolling>
+[[nodiscard]] inline ContactResponse hertzMindlin(const Damping& damping, const Tangential& tangential,
+                                                  const Rolling& rolling, const PairElasticity& elasticity,
+                                                  const ContactPoint& c, Vec3& shear, double dt)
+{
+    ContactResponse r;
+    const double contactRadius = std::sqrt(c.effectiveRadius * c.overlap); // a = sqrt(R* delta)
+    const double normalStiffness = 2.0 * elasticity.effectiveModulus * contactRadius; // S_n
+    const double normalVelocity = dot(c.relativeVelocity, c.normal); // < 0 while approaching
+    const double elasticNormal = 2.0 / 3.0 * normalStiffness * c.overlap; // 4/3 E* sqrt(R*) delta^1.5
+    r.normalForce = elasticNormal - damping.normalCoefficient(normalStiffness, c.effectiveMass) * normalVelocity;
+    r.elasticEnergy = 0.4 * elasticNormal * c.overlap;
+    r.force = r.normalForce * c.normal;
+
+    if constexpr (std::is_same_v<Tangential, MindlinTangential>) {
+        const double tangentialStiffness = 8.0 * elasticity.effectiveShearModulus * contactRadius; // S_t
+        const Vec3 tangentialVelocity = c.relativeVelocity - normalVelocity * c.normal;
+        rotateIntoTangentPlane(shear, c.normal);
+        shear += dt * tangentialVelocity;
+        Vec3 elasticTangential = -tangentialStiffness * shear;
+        const double coulombLimit = tangential.friction * std::abs(r.normalForce);
+        const double elasticTangential2 = squaredNorm(elasticTangential);
+        if (elasticTangential2 > coulombLimit * coulombLimit) {
+            // Sliding: cap at the Coulomb limit and shorten the spring to match (LIGGGHTS'
+            // tangential_history); the dissipation is in the slip, so no extra damping.
+            elasticTangential *= coulombLimit / std::sqrt(elasticTangential2);
+            shear = (-1.0 / tangentialStiffness) * elasticTangential;
+            r.tangentialForce = elasticTangential;
+        } else {
+            r.tangentialForce = elasticTangential -
+                                damping.tangentialCoefficient(tangentialStiffness, c.effectiveMass) * tangentialVelocity;
+        }
+        r.force += r.tangentialForce;
+    } else {
+        (void)tangential;
+        (void)shear;
+        (void)dt;
+    }
+
+    if constexpr (std::is_same_v<Rolling, ConstantTorqueRolling>) {
+        const Vec3 rollingVelocity = c.relativeAngularVelocity - dot(c.relativeAngularVelocity, c.normal) * c.normal;
+        const double speed = norm(rollingVelocity);
+        if (speed > 0.0)
+            r.rollingTorque =
+                (-rolling.rollingFriction * c.effectiveRadius * std::abs(r.normalForce) / speed) * rollingVelocity;
+    } else {
+        (void)rolling;
+    }
+    return r;
+}
+
+// Calls body(damping, tangential, rolling) with the concrete sub-models held by the model.
+template <class Body>
+decltype(auto) withSubModels(const ContactModel& model, Body&& body)
+{
+    return std::visit(
+        [&](const auto& damping) -> decltype(auto) {
+            return std::visit(
+                [&](const auto& tangential) -> decltype(auto) {
+                    return std::visit([&](const auto& rolling) -> decltype(auto) {
+                        return body(damping, tangential, rolling);
+                    }, model.rolling);
+                },
+                model.tangential);
+        },
+        model.damping);
+}
+
+} // namespace softgrain::dem

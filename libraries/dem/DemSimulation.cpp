@@ -1,0 +1,292 @@
+#include "dem/DemSimulation.hpp"
+
+#include "dem/ContactKernel.hpp"
+#include "dem/VelocityVerlet.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace softgrain::dem {
+
+DemSimulation::DemSimulation(ParticleData particles, MaterialTable materials, ContactModel model, DemSettings settings)
+    : particles_(std::move(particles)), materials_(std::move(materials)), model_(std::move(model)),
+      settings_(settings), elasticity_(materials_), neighbours_(settings.skin)
+{
+    if (materials_.empty())
+        throw std::invalid_argument("DEM: at least one material is needed");
+    for (const auto& m : materials_)
+        validate(m);
+    if (!(settings_.timeStep > 0.0))
+        throw std::invalid_argument("DEM: time step must be positive");
+    for (const int m : particles_.material)
+        if (m < 0 || static_cast<std::size_t>(m) >= materials_.size())
+            throw std::out_of_range("DEM: particle material index " + std::to_string(m) + " out of range");
+}
+
+std::size_t DemSimulation::addPlaneWall(const PlaneWall& wall)
+{
+    if (wall.material < 0 || static_cast<std::size_t>(wall.material) >= materials_.size())
+        throw std::out_of_range("DEM: plane wall material index out of range");
+    planes_.push_back(wall);
+    planeShear_.emplace_back(particles_.size());
+    forcesCurrent_ = false;
+    return planes_.size() - 1;
+}
+
+std::size_t DemSimulation::addTriangulatedWall(TriangulatedWall wall, WallMotion motion)
+{
+    if (wall.material() < 0 || static_cast<std::size_t>(wall.material()) >= materials_.size())
+        throw std::out_of_range("DEM: triangulated wall material index out of range");
+    meshes_.push_back({std::move(wall), motion});
+    neighbours_ = NeighbourList(settings_.skin); // forces a rebuild that includes the new wall
+    forcesCurrent_ = false;
+    return meshes_.size() - 1;
+}
+
+void DemSimulation::updateContactSearch()
+{
+    bool rebuild = neighbours_.needsRebuild(particles_);
+    // The candidates stay complete while particle and node motions each stay below skin/2.
+    for (const auto& mesh : meshes_)
+        rebuild = rebuild || mesh.wall.largestNodeDisplacementSinceBuild() > 0.5 * settings_.skin;
+    if (!rebuild)
+        return;
+    neighbours_.rebuild(particles_);
+    for (auto& mesh : meshes_)
+        mesh.wall.rebuildCandidates(particles_, neighbours_.grid(), settings_.skin);
+    for (auto& shear : planeShear_)
+        shear.resize(particles_.size());
+}
+
+void DemSimulation::computeForces()
+{
+    updateContactSearch();
+    ParticleData& p = particles_;
+    p.clearForcesAndTorques();
+    const std::size_t n = p.size();
+    const double dt = settings_.timeStep;
+    const auto rowStart = neighbours_.rowStart();
+    const auto partner = neighbours_.partner();
+    const auto history = neighbours_.contactHistory();
+    // neighbours_ is only read from here on; the history span is written pair by pair.
+    auto& elasticity = elasticity_;
+    const bool deterministic = settings_.accumulation == ForceAccumulation::deterministic;
+    if (deterministic) {
+        pairForce_.resize(partner.size());
+        pairTorqueFirst_.resize(partner.size());
+        pairTorqueSecond_.resize(partner.size());
+    }
+    scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+
+    withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
+        // Force on i, torques on i and j of pair (i, j); false when the pair does not touch.
+        const auto pairContact = [&](std::size_t i, std::size_t j, Vec3& shear, Vec3& force, Vec3& torqueI,
+                                     Vec3& torqueJ) {
+            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+            const double reach = p.radius[i] + p.radius[j];
+            const double distance2 = dx * dx + dy * dy + dz * dz;
+            if (distance2 >= reach * reach) {
+                shear = {};
+                return false;
+            }
+            const double distance = std::sqrt(distance2);
+            ContactPoint c;
+            c.normal = Vec3{dx, dy, dz} * (1.0 / distance);
+            c.overlap = reach - distance;
+            // Lever arms to the middle of the overlap: they add up to the centre distance, so
+            // the pair conserves angular momentum.
+            const double armI = p.radius[i] - 0.5 * c.overlap, armJ = p.radius[j] - 0.5 * c.overlap;
+            const Vec3 wi = p.angularVelocity(i), wj = p.angularVelocity(j);
+            c.relativeVelocity = (p.velocity(i) - armI * cross(wi, c.normal)) - (p.velocity(j) + armJ * cross(wj, c.normal));
+            c.relativeAngularVelocity = wi - wj;
+            c.effectiveRadius = reducedValue(p.radius[i], p.radius[j]);
+            c.effectiveMass = reducedValue(p.mass[i], p.mass[j]);
+            const ContactResponse r =
+                hertzMindlin(damping, tangential, rolling, elasticity(p.material[i], p.material[j]), c, shear, dt);
+            force = r.force;
+            const Vec3 normalCrossTangential = cross(c.normal, r.tangentialForce);
+            torqueI = -armI * normalCrossTangential + r.rollingTorque;
+            torqueJ = -armJ * normalCrossTangential - r.rollingTorque;
+            return true;
+        };
+
+        // Wall contacts of particle i, added to its force and torque (writes only particle i).
+        const auto wallContacts = [&](std::size_t i, Vec3& force, Vec3& torque, WallContactScratch& scratch) {
+            const Vec3 centre = p.position(i);
+            const double radius = p.radius[i];
+            const Vec3 velocity = p.velocity(i), omega = p.angularVelocity(i);
+            const auto respond = [&](const Vec3& normal, double overlap, const Vec3& wallVelocity, int wallMaterial,
+                                     Vec3& shear) {
+                ContactPoint c;
+                c.normal = normal;
+                c.overlap = overlap;
+                // The contact point is on the wall surface; the wall is a sphere of infinite
+                // radius and infinite mass: R* = r, m* = m.
+                const double arm = std::max(radius - overlap, 0.0);
+                c.relativeVelocity = velocity - arm * cross(omega, normal) - wallVelocity;
+                c.relativeAngularVelocity = omega;
+                c.effectiveRadius = radius;
+                c.effectiveMass = p.mass[i];
+                const ContactResponse r =
+                    hertzMindlin(damping, tangential, rolling, elasticity(p.material[i], wallMaterial), c, shear, dt);
+                force += r.force;
+                torque += -arm * cross(normal, r.tangentialForce) + r.rollingTorque;
+                return r.force;
+            };
+            for (std::size_t w = 0; w < planes_.size(); ++w) {
+                const PlaneWall& plane = planes_[w];
+                Vec3& shear = planeShear_[w][i];
+                const double gap = plane.signedDistance(centre);
+                if (gap >= radius) {
+                    shear = {};
+                    continue;
+                }
+                respond(plane.normal, radius - gap, plane.velocity, plane.material, shear);
+            }
+            for (auto& mesh : meshes_) {
+                mesh.wall.updateContacts(i, centre, radius, scratch);
+                for (auto& contact : mesh.wall.contactsOf(i))
+                    contact.force = respond(contact.normal, contact.overlap, mesh.wall.velocityAt(contact),
+                                            mesh.wall.material(), contact.shear);
+            }
+        };
+
+        if (deterministic) {
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k)
+                    if (!pairContact(i, static_cast<std::size_t>(partner[k]), history[k], pairForce_[k],
+                                     pairTorqueFirst_[k], pairTorqueSecond_[k])) {
+                        pairForce_[k] = {};
+                        pairTorqueFirst_[k] = {};
+                        pairTorqueSecond_[k] = {};
+                    }
+            const auto transposedStart = neighbours_.transposedStart();
+            const auto transposedPair = neighbours_.transposedPair();
+#pragma omp parallel
+            {
+                auto& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+                for (std::size_t i = 0; i < n; ++i) {
+                    Vec3 force, torque;
+                    for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+                        force += pairForce_[k];
+                        torque += pairTorqueFirst_[k];
+                    }
+                    for (std::size_t t = transposedStart[i]; t < transposedStart[i + 1]; ++t) {
+                        const std::size_t k = transposedPair[t];
+                        force -= pairForce_[k];
+                        torque += pairTorqueSecond_[k];
+                    }
+                    wallContacts(i, force, torque, scratch);
+                    p.fx[i] = force.x; p.fy[i] = force.y; p.fz[i] = force.z;
+                    p.tx[i] = torque.x; p.ty[i] = torque.y; p.tz[i] = torque.z;
+                }
+            }
+        } else {
+            for (std::size_t i = 0; i < n; ++i) {
+                Vec3 forceI, torqueI;
+                for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+                    const auto j = static_cast<std::size_t>(partner[k]);
+                    Vec3 force, torqueFirst, torqueSecond;
+                    if (!pairContact(i, j, history[k], force, torqueFirst, torqueSecond))
+                        continue;
+                    forceI += force;
+                    torqueI += torqueFirst;
+                    p.fx[j] -= force.x; p.fy[j] -= force.y; p.fz[j] -= force.z;
+                    p.tx[j] += torqueSecond.x; p.ty[j] += torqueSecond.y; p.tz[j] += torqueSecond.z;
+                }
+                p.fx[i] += forceI.x; p.fy[i] += forceI.y; p.fz[i] += forceI.z;
+                p.tx[i] += torqueI.x; p.ty[i] += torqueI.y; p.tz[i] += torqueI.z;
+            }
+#pragma omp parallel
+            {
+                auto& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+                for (std::size_t i = 0; i < n; ++i) {
+                    Vec3 force, torque;
+                    wallContacts(i, force, torque, scratch);
+                    p.fx[i] += force.x; p.fy[i] += force.y; p.fz[i] += force.z;
+                    p.tx[i] += torque.x; p.ty[i] += torque.y; p.tz[i] += torque.z;
+                }
+            }
+        }
+    });
+
+    for (auto& mesh : meshes_)
+        mesh.wall.accumulateNodeReactions();
+    forcesCurrent_ = true;
+}
+
+void DemSimulation::step()
+{
+    const double dt = settings_.timeStep;
+    if (!forcesCurrent_ || particles_.size() != neighbours_.particleCount())
+        computeForces();
+    kickAndDrift(particles_, dt, settings_.gravity);
+    for (auto& plane : planes_)
+        plane.advance(dt);
+    for (auto& mesh : meshes_)
+        if (mesh.motion == WallMotion::nodeVelocities)
+            mesh.wall.advance(dt);
+    time_ += dt;
+    if (growth_)
+        growth_->apply(particles_, time_);
+    computeForces();
+    kick(particles_, dt, settings_.gravity);
+}
+
+void DemSimulation::run(std::size_t steps)
+{
+    for (std::size_t s = 0; s < steps; ++s)
+        step();
+}
+
+double DemSimulation::contactElasticEnergy() const
+{
+    const ParticleData& p = particles_;
+    const auto hertzEnergy = [](const PairElasticity& e, double effectiveRadius, double overlap) {
+        return 8.0 / 15.0 * e.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5);
+    };
+    double energy = 0.0;
+    const auto rowStart = neighbours_.rowStart();
+    const auto partner = neighbours_.partner();
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+        for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(partner[k]);
+            const double overlap = p.radius[i] + p.radius[j] - norm(p.position(i) - p.position(j));
+            if (overlap > 0.0)
+                energy += hertzEnergy(elasticity_(p.material[i], p.material[j]), reducedValue(p.radius[i], p.radius[j]),
+                                      overlap);
+        }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (const auto& plane : planes_) {
+            const double overlap = p.radius[i] - plane.signedDistance(p.position(i));
+            if (overlap > 0.0)
+                energy += hertzEnergy(elasticity_(p.material[i], plane.material), p.radius[i], overlap);
+        }
+        for (const auto& mesh : meshes_)
+            for (const auto& c : mesh.wall.contactsOf(i))
+                energy += hertzEnergy(elasticity_(p.material[i], mesh.wall.material()), p.radius[i], c.overlap);
+    }
+    return energy;
+}
+
+std::size_t DemSimulation::particleContactCount() const
+{
+    std::size_t count = 0;
+    const ParticleData& p = particles_;
+    const auto rowStart = neighbours_.rowStart();
+    const auto partner = neighbours_.partner();
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+        for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(partner[k]);
+            if (norm(p.position(i) - p.position(j)) < p.radius[i] + p.radius[j])
+                ++count;
+        }
+    return count;
+}
+
+} // namespace softgrain::dem

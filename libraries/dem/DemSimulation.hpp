@@ -1,0 +1,100 @@
+#pragma once
+// The DEM system: particles, materials, contact model, walls, neighbour list and the
+// velocity-Verlet step. This is what the packing utility and the coupled solver drive:
+//
+//   DemSimulation dem(particles, materials, makeContactModel(selection, coefficients), settings);
+//   auto& membrane = dem.triangulatedWall(dem.addTriangulatedWall(TriangulatedWall(x, y, z, tris, m)));
+//   loop: membrane.setNodePositions(...); membrane.setNodeVelocities(...);   // from the FE step
+//         dem.step();                                                         // one DEM step
+//         membrane.nodeForceX() ...                                           // reactions for the FE
+//
+// Forces are computed in parallel (OpenMP). In the deterministic mode (the default) each pair's
+// force is computed once into a per-pair buffer and every particle then sums its own pairs in a
+// fixed order, so results do not depend on the thread count and there are no write races. The
+// direct mode adds each pair to both particles at once, which is cheaper but serial for pairs.
+#include "dem/ContactModel.hpp"
+#include "dem/EffectiveProperties.hpp"
+#include "dem/Material.hpp"
+#include "dem/NeighbourList.hpp"
+#include "dem/ParticleData.hpp"
+#include "dem/PlaneWall.hpp"
+#include "dem/RadiusGrowth.hpp"
+#include "dem/TriangulatedWall.hpp"
+#include "dem/Vec3.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace softgrain::dem {
+
+enum class ForceAccumulation { deterministic, direct };
+
+// How a triangulated wall moves during step(): not at all by itself (fixed, or moved by the
+// caller with setNodePositions, as the coupling does), or with its node velocities.
+enum class WallMotion { external, nodeVelocities };
+
+struct DemSettings {
+    double timeStep = 1e-6; // s
+    double skin = 0.0;      // neighbour-list skin, m (e.g. 0.1 to 0.2 of the smallest diameter)
+    Vec3 gravity;           // m/s^2
+    ForceAccumulation accumulation = ForceAccumulation::deterministic;
+};
+
+class DemSimulation {
+public:
+    DemSimulation(ParticleData particles, MaterialTable materials, ContactModel model, DemSettings settings);
+
+    [[nodiscard]] ParticleData& particles() { return particles_; }
+    [[nodiscard]] const ParticleData& particles() const { return particles_; }
+    [[nodiscard]] const MaterialTable& materials() const { return materials_; }
+    [[nodiscard]] const DemSettings& settings() const { return settings_; }
+    [[nodiscard]] double time() const { return time_; }
+    void setTimeStep(double dt) { settings_.timeStep = dt; }
+    void setGravity(const Vec3& g) { settings_.gravity = g; }
+
+    std::size_t addPlaneWall(const PlaneWall& wall);
+    std::size_t addTriangulatedWall(TriangulatedWall wall, WallMotion motion = WallMotion::external);
+    [[nodiscard]] PlaneWall& planeWall(std::size_t index) { return planes_[index]; }
+    [[nodiscard]] TriangulatedWall& triangulatedWall(std::size_t index) { return meshes_[index].wall; }
+    [[nodiscard]] std::size_t planeWallCount() const { return planes_.size(); }
+    [[nodiscard]] std::size_t triangulatedWallCount() const { return meshes_.size(); }
+
+    void setRadiusGrowth(RadiusGrowth growth) { growth_.emplace(std::move(growth)); }
+
+    // One velocity-Verlet step of settings().timeStep.
+    void step();
+    void run(std::size_t steps);
+    // Forces and torques on every particle (and wall node reactions) at the current state.
+    void computeForces();
+
+    [[nodiscard]] const NeighbourList& neighbourList() const { return neighbours_; }
+    // Normal elastic (Hertz) energy stored in all current contacts, J.
+    [[nodiscard]] double contactElasticEnergy() const;
+    [[nodiscard]] std::size_t particleContactCount() const;
+
+private:
+    struct MeshWall {
+        TriangulatedWall wall;
+        WallMotion motion;
+    };
+    void updateContactSearch();
+
+    ParticleData particles_;
+    MaterialTable materials_;
+    ContactModel model_;
+    DemSettings settings_;
+    PairElasticityTable elasticity_;
+    NeighbourList neighbours_;
+    std::vector<PlaneWall> planes_;
+    std::vector<std::vector<Vec3>> planeShear_; // [plane][particle]
+    std::vector<MeshWall> meshes_;
+    std::optional<RadiusGrowth> growth_;
+    // Per-pair results of the deterministic mode.
+    std::vector<Vec3> pairForce_, pairTorqueFirst_, pairTorqueSecond_;
+    std::vector<WallContactScratch> scratch_; // one per thread
+    double time_ = 0.0;
+    bool forcesCurrent_ = false;
+};
+
+} // namespace softgrain::dem

@@ -36,4 +36,9 @@ if(NOT GTest_FOUND)
   softgrain_missing("GoogleTest" libgtest-dev)
 endif()
 
-find_package(Python3 QUIET COMPONENTS Interpreter)
+# Tests read VTK files back with Debian's python3-vtk9, which belongs to the system interpreter
+# (not to any other python3 that may come first on PATH).
+find_program(SOFTGRAIN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SOFTGRAIN_PYTHON)
+  softgrain_missing("Debian's python3 (for python3-vtk9)" python3-vtk9)
+endif()

@@ -1,0 +1,2 @@
+add_executable(gripperMesh gripperMesh.cpp GripperMesher.cpp)
+target_link_libraries(gripperMesh PRIVATE softgrain::core softgrain::mesh softgrain::io gmsh::gmsh OpenMP::OpenMP_CXX)

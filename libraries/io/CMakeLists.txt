@@ -1,0 +1,5 @@
+file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softgrain_io ${io_sources})
+add_library(softgrain::io ALIAS softgrain_io)
+target_include_directories(softgrain_io PUBLIC ${CMAKE_SOURCE_DIR}/libraries)
+target_link_libraries(softgrain_io PUBLIC softgrain::mesh PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -1,0 +1,15 @@
+#!/bin/bash
+# run_tutorial.sh PROJECT TUTORIAL WORKDIR: copies the tutorial and runs Allrun, then Allrun again
+# (which must refuse to redo finished steps), then Allclean (which must leave only the inputs).
+set -euo pipefail
+project="$1" tutorial="$2" work="$3/$2"
+. "$project/etc/bashrc"
+rm -rf "$work"; mkdir -p "$(dirname "$work")"
+cp -r "$project/tutorials/$tutorial" "$work"
+cd "$work"
+SOFTGRAIN_TEST=1 ./Allrun
+for log in log.*; do [ -s "$log" ] || { echo "empty $log"; exit 1; }; done
+SOFTGRAIN_TEST=1 ./Allrun | grep -q "already run" || { echo "Allrun reran finished steps"; exit 1; }
+./Allclean
+diff -r "$project/tutorials/$tutorial" . || { echo "Allclean left files behind"; exit 1; }
+echo "tutorial $tutorial: OK"

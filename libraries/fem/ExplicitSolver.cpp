@@ -1,0 +1,592 @@
+#include "fem/ExplicitSolver.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <omp.h>
+
+#include "fem/ElementColouring.hpp"
+#include "fem/ParallelReduce.hpp"
+
+namespace softgrain::fem {
+
+void NodalVectors::setZero()
+{
+    std::fill(x.begin(), x.end(), 0.0);
+    std::fill(y.begin(), y.end(), 0.0);
+    std::fill(z.begin(), z.end(), 0.0);
+}
+
+void ExplicitSolver::ElementResults::resize(std::size_t n)
+{
+    for (auto* v : {&strainEnergy, &hourglassEnergy, &hourglassPower, &eigenstrainSensitivity, &minJacobian}) v->assign(n, 0.0);
+}
+
+namespace {
+
+double& component(NodalVectors& v, std::size_t i, int c) { return c == 0 ? v.x[i] : (c == 1 ? v.y[i] : v.z[i]); }
+double component(const NodalVectors& v, std::size_t i, int c) { return c == 0 ? v.x[i] : (c == 1 ? v.y[i] : v.z[i]); }
+
+Matrix38 gather(const NodalVectors& v, const mesh::Hex& hex)
+{
+    Matrix38 m;
+    for (int a = 0; a < 8; ++a) m.col(a) << v.x[hex[a]], v.y[hex[a]], v.z[hex[a]];
+    return m;
+}
+
+void scatterAdd(NodalVectors& f, const mesh::Hex& hex, const Matrix38& m)
+{
+    for (int a = 0; a < 8; ++a) {
+        f.x[hex[a]] += m(0, a);
+        f.y[hex[a]] += m(1, a);
+        f.z[hex[a]] += m(2, a);
+    }
+}
+
+NodalVectors fromCoordinates(const mesh::NodeCoordinates& c)
+{
+    NodalVectors v;
+    v.x = c.x;
+    v.y = c.y;
+    v.z = c.z;
+    return v;
+}
+
+} // namespace
+
+ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& material, const SolverOptions& options)
+    : mesh_(mesh), material_(material), moduli_(smallStrainModuli(material)), options_(options)
+{
+    const std::size_t nNodes = mesh_.nodes.size();
+    const std::size_t nElements = mesh_.hexes.size();
+    if (nElements == 0) throw std::invalid_argument("ExplicitSolver: the mesh has no elements");
+    if (!(options_.density > 0)) throw std::invalid_argument("ExplicitSolver: density must be positive");
+
+    colours_ = colourElements(mesh_.hexes, nNodes);
+    elementDensity_.assign(nElements, options_.density);
+    mass_.assign(nNodes, 0.0);
+
+    const double pWave = moduli_.pWave();
+    double totalVolume = 0;
+    for (std::size_t e = 0; e < nElements; ++e) {
+        const Matrix38 X = gatherNodes(mesh_.nodes, mesh_.hexes[e]);
+        const UniformGradient ug = uniformGradient(X);
+        if (!(ug.volume > 0)) {
+            std::ostringstream msg;
+            msg << "ExplicitSolver: element " << e << " has non-positive volume " << ug.volume
+                << " in the reference mesh (check the node order: gmsh's hexahedron order is expected)";
+            throw std::invalid_argument(msg.str());
+        }
+        totalVolume += ug.volume;
+        // Mass scaling: raise the density of elements whose critical step is below the target.
+        if (options_.massScalingTargetStep > 0) {
+            const double criticalStep = ug.volume / largestFaceArea(X) / std::sqrt(pWave / options_.density);
+            if (criticalStep < options_.massScalingTargetStep) {
+                const double scale = std::pow(options_.massScalingTargetStep / criticalStep, 2);
+                elementDensity_[e] = options_.density * scale;
+                addedMass_ += (elementDensity_[e] - options_.density) * ug.volume;
+            }
+        }
+        const Eigen::Matrix<double, 1, 8> m = lumpedMasses(X, elementDensity_[e]);
+        for (int a = 0; a < 8; ++a) mass_[mesh_.hexes[e][a]] += m(a);
+        if (options_.formulation == Formulation::onePointHourglass)
+            onePoint_.push_back(makeOnePointElement(X, moduli_, elementDensity_[e], options_.hourglass));
+        else
+            full_.push_back(makeFullElement(X));
+    }
+    energyFloor_ = options_.energyCheckFloor > 0 ? options_.energyCheckFloor : 1e-10 * moduli_.young * totalVolume;
+
+    constrained_.assign(nNodes, 0);
+    bodyOfNode_.assign(nNodes, -1);
+    eigenstrainOfElement_.assign(nElements, -1);
+    elementEigenstrain_.assign(nElements, 0.0);
+
+    state_.position = fromCoordinates(mesh_.nodes);
+    state_.velocity = NodalVectors(nNodes);
+    state_.previousExternalForce = NodalVectors(nNodes);
+    state_.elementRotation.assign(nElements, Eigen::Quaterniond::Identity());
+    state_.eigenstrainSensitivity.assign(nElements, 0.0);
+    state_.previousEigenstrain.assign(nElements, 0.0);
+    internalForce_ = NodalVectors(nNodes);
+    couplingForce_ = NodalVectors(nNodes);
+    externalForce_ = NodalVectors(nNodes);
+    results_.resize(nElements);
+}
+
+int ExplicitSolver::threadCount() const { return options_.threads > 0 ? options_.threads : omp_get_max_threads(); }
+
+double ExplicitSolver::totalMass() const
+{
+    double total = 0;
+    for (double m : mass_) total += m;
+    for (const auto& b : bodies_) total += b.properties.mass;
+    return total;
+}
+
+// ---------------------------------------------------------------- set-up
+
+void ExplicitSolver::fixNodes(std::span<const std::int32_t> nodes, std::array<bool, 3> components)
+{
+    for (auto n : nodes)
+        for (int c = 0; c < 3; ++c)
+            if (components[c]) {
+                if (bodyOfNode_.at(n) >= 0) throw std::invalid_argument("fixNodes: node is tied to a rigid body");
+                if (!(constrained_[n] & (1u << c))) constraints_.push_back({n, c, nullptr});
+                constrained_[n] |= std::uint8_t(1u << c);
+            }
+}
+
+void ExplicitSolver::prescribeDisplacement(std::span<const std::int32_t> nodes, int component, TimeFunction displacement)
+{
+    if (component < 0 || component > 2) throw std::invalid_argument("prescribeDisplacement: component must be 0, 1 or 2");
+    displacementLaws_.push_back(std::make_unique<TimeFunction>(std::move(displacement)));
+    for (auto n : nodes) {
+        if (bodyOfNode_.at(n) >= 0) throw std::invalid_argument("prescribeDisplacement: node is tied to a rigid body");
+        if (constrained_[n] & (1u << component))
+            throw std::invalid_argument("prescribeDisplacement: node component already constrained");
+        constrained_[n] |= std::uint8_t(1u << component);
+        constraints_.push_back({n, component, displacementLaws_.back().get()});
+    }
+}
+
+std::size_t ExplicitSolver::tieRigidBody(std::span<const std::int32_t> nodes, const RigidBodyProperties& body)
+{
+    if (nodes.empty()) throw std::invalid_argument("tieRigidBody: empty node set");
+    TiedBody tied;
+    tied.properties = body;
+    tied.nodes.assign(nodes.begin(), nodes.end());
+    // Centre of mass of board plus tied nodes; inertia about it (parallel axes).
+    double mass = body.mass;
+    Eigen::Vector3d moment = body.mass * body.centre;
+    for (auto n : nodes) {
+        if (bodyOfNode_.at(n) >= 0 || constrained_.at(n)) throw std::invalid_argument("tieRigidBody: node already tied or constrained");
+        mass += mass_[n];
+        moment += mass_[n] * mesh_.nodes[n];
+    }
+    if (!(mass > 0)) throw std::invalid_argument("tieRigidBody: zero mass");
+    const Eigen::Vector3d centre = moment / mass;
+    auto parallelAxis = [&](double m, const Eigen::Vector3d& r) -> Eigen::Matrix3d {
+        return m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    };
+    Eigen::Matrix3d inertia = body.inertia + parallelAxis(body.mass, body.centre - centre);
+    for (auto n : nodes) {
+        const Eigen::Vector3d r = mesh_.nodes[n] - centre;
+        inertia += parallelAxis(mass_[n], r);
+        tied.offsets.push_back(r);
+        bodyOfNode_[n] = std::int32_t(bodies_.size());
+    }
+    tied.mass = mass;
+    tied.inertia = inertia;
+    bodies_.push_back(std::move(tied));
+    RigidBodyState s;
+    s.centre = centre;
+    state_.rigidBodies.push_back(s);
+    return bodies_.size() - 1;
+}
+
+void ExplicitSolver::addPointLoad(std::span<const std::int32_t> nodes, const Eigen::Vector3d& forcePerNode, TimeFunction factor)
+{
+    NodalLoad load;
+    load.nodes.assign(nodes.begin(), nodes.end());
+    load.forces.assign(nodes.size(), forcePerNode);
+    load.factor = std::move(factor);
+    loads_.push_back(std::move(load));
+}
+
+void ExplicitSolver::addSurfaceTraction(const std::string& faceGroup, const Eigen::Vector3d& traction, TimeFunction factor)
+{
+    const auto it = mesh_.faceGroups.find(faceGroup);
+    if (it == mesh_.faceGroups.end()) throw std::invalid_argument("addSurfaceTraction: no face group '" + faceGroup + "'");
+    // Consistent nodal forces of a bilinear quad: integral of N_a over the reference face (2x2 Gauss).
+    std::map<std::int32_t, Eigen::Vector3d> forces;
+    const double g = 1.0 / std::sqrt(3.0);
+    for (const auto& quad : it->second.faces) {
+        std::array<Eigen::Vector3d, 4> p;
+        for (int a = 0; a < 4; ++a) p[a] = mesh_.nodes[quad[a]];
+        for (double s : {-g, g})
+            for (double t : {-g, g}) {
+                const std::array<double, 4> N{(1 - s) * (1 - t) / 4, (1 + s) * (1 - t) / 4, (1 + s) * (1 + t) / 4, (1 - s) * (1 + t) / 4};
+                const Eigen::Vector3d dS = ((1 - t) * (p[1] - p[0]) + (1 + t) * (p[2] - p[3])) / 4;
+                const Eigen::Vector3d dT = ((1 - s) * (p[3] - p[0]) + (1 + s) * (p[2] - p[1])) / 4;
+                const double area = dS.cross(dT).norm();
+                for (int a = 0; a < 4; ++a) {
+                    auto [pos, inserted] = forces.try_emplace(quad[a], Eigen::Vector3d::Zero());
+                    pos->second += N[a] * area * traction;
+                }
+            }
+    }
+    NodalLoad load;
+    for (const auto& [n, f] : forces) {
+        load.nodes.push_back(n);
+        load.forces.push_back(f);
+    }
+    load.factor = std::move(factor);
+    loads_.push_back(std::move(load));
+}
+
+void ExplicitSolver::addFollowerPressure(const std::string& faceGroup, TimeFunction pressure)
+{
+    const auto it = mesh_.faceGroups.find(faceGroup);
+    if (it == mesh_.faceGroups.end()) throw std::invalid_argument("addFollowerPressure: no face group '" + faceGroup + "'");
+    pressures_.push_back({it->second.faces, std::move(pressure)});
+}
+
+void ExplicitSolver::addEigenstrain(std::span<const std::int32_t> elements, const EigenstrainHistory& history)
+{
+    if (!history.shape) throw std::invalid_argument("addEigenstrain: no ramp shape");
+    if (!(history.duration > 0)) throw std::invalid_argument("addEigenstrain: duration must be positive");
+    eigenstrainHistories_.push_back(history);
+    for (auto e : elements) eigenstrainOfElement_.at(e) = std::int32_t(eigenstrainHistories_.size() - 1);
+}
+
+// ---------------------------------------------------------------- forces
+
+template <class MaterialModel>
+void ExplicitSolver::elementLoop(const MaterialModel& material, const NodalVectors& x, const NodalVectors& v,
+                                 std::vector<Eigen::Quaterniond>& rotation, NodalVectors& force, ElementResults* results) const
+{
+    const int threads = threadCount();
+    const bool onePoint = options_.formulation == Formulation::onePointHourglass;
+    const bool useFBar = options_.formulation == Formulation::fBar;
+    const HourglassType hourglassType = options_.hourglass.type;
+    const int rotationIterations = options_.rotationIterations;
+    for (const auto& colour : colours_) {
+        const std::int64_t count = std::int64_t(colour.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (std::int64_t k = 0; k < count; ++k) {
+            const std::int32_t e = colour[k];
+            const mesh::Hex& hex = mesh_.hexes[e];
+            const Matrix38 xe = gather(x, hex);
+            const double eps = elementEigenstrain_[e];
+            ElementResponse r;
+            if (onePoint) {
+                const Matrix38 ve = hourglassType == HourglassType::viscous ? gather(v, hex) : Matrix38::Zero().eval();
+                r = evaluateOnePoint(onePoint_[e], material, xe, ve, eps, hourglassType, rotation[e], rotationIterations);
+            } else {
+                r = evaluateFull(full_[e], material, xe, eps, useFBar);
+            }
+            scatterAdd(force, hex, r.force);
+            if (results) {
+                results->strainEnergy[e] = r.strainEnergy;
+                results->hourglassEnergy[e] = r.hourglassEnergy;
+                results->hourglassPower[e] = r.hourglassPower;
+                results->eigenstrainSensitivity[e] = r.eigenstrainSensitivity;
+                results->minJacobian[e] = r.minJacobian;
+            }
+        }
+    }
+}
+
+void ExplicitSolver::computeInternalForces(const NodalVectors& x, const NodalVectors& v, std::vector<Eigen::Quaterniond>& rotation,
+                                           NodalVectors& force, ElementResults* results) const
+{
+    force.setZero();
+    std::visit([&](const auto& material) { elementLoop(material, x, v, rotation, force, results); }, material_);
+}
+
+void ExplicitSolver::assembleExternalForces(double time)
+{
+    externalForce_.x = couplingForce_.x;
+    externalForce_.y = couplingForce_.y;
+    externalForce_.z = couplingForce_.z;
+    for (const auto& load : loads_) {
+        const double factor = load.factor ? load.factor(time) : 1.0;
+        for (std::size_t k = 0; k < load.nodes.size(); ++k) externalForce_.add(load.nodes[k], factor * load.forces[k]);
+    }
+    const NodalVectors& x = state_.position;
+    for (const auto& pressure : pressures_) {
+        const double p = pressure.pressure(time);
+        if (p == 0.0) continue;
+        for (const auto& q : pressure.faces) {
+            // Area vector of the current bilinear quad; an equal quarter to each node.
+            const Eigen::Vector3d d1 = x[q[2]] - x[q[0]];
+            const Eigen::Vector3d d2 = x[q[3]] - x[q[1]];
+            const Eigen::Vector3d nodal = -p * 0.125 * d1.cross(d2);
+            for (auto n : q) externalForce_.add(n, nodal);
+        }
+    }
+}
+
+// ---------------------------------------------------------------- the step
+
+void ExplicitSolver::checkElements() const
+{
+    std::size_t worst = 0;
+    for (std::size_t e = 1; e < results_.minJacobian.size(); ++e)
+        if (!(results_.minJacobian[e] >= results_.minJacobian[worst])) worst = e;
+    const double J = results_.minJacobian[worst];
+    if (!(J > 0)) {
+        std::ostringstream msg;
+        msg << "inverted element " << worst << " (det F = " << J << ") at step " << state_.stepCount << ", t = " << state_.time
+            << " s: the mesh folded; reduce the load rate or the time step, or refine the mesh";
+        throw InvertedElementError(msg.str());
+    }
+}
+
+void ExplicitSolver::checkEnergy(double dt) const
+{
+    const EnergyAccount& e = state_.energy;
+    const double values[] = {e.internal, e.hourglass, e.kinetic, e.externalWork, e.eigenstrainWork, e.damping};
+    const bool finite = std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); });
+    if (finite && (e.scale() < energyFloor_ || e.relativeBalanceError() <= options_.energyBalanceTolerance)) return;
+    std::ostringstream msg;
+    msg << "unstable run stopped at step " << state_.stepCount << ", t = " << state_.time << " s: ";
+    if (!finite)
+        msg << "an energy is not finite (NaN or infinity)";
+    else
+        msg << "energy balance error " << e.balanceError() << " J is " << 100 * e.relativeBalanceError() << "% of the energy scale "
+            << e.scale() << " J (tolerance " << 100 * options_.energyBalanceTolerance << "%)";
+    msg << "; kinetic " << e.kinetic << " J, internal " << e.internal << " J, external work " << e.externalWork
+        << " J. The time step " << dt << " s is likely above the stability limit (estimate " << criticalTimeStepEstimate()
+        << " s): use stableTimeStep()";
+    throw InstabilityError(msg.str());
+}
+
+double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt)
+{
+    double kinetic = 0;
+    const double alpha = options_.massDamping;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const TiedBody& body = bodies_[b];
+        RigidBodyState& s = state_.rigidBodies[b];
+        Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+        for (auto n : body.nodes) {
+            const Eigen::Vector3d f = externalForce_[n] - internalForce_[n];
+            force += f;
+            torque += (state_.position[n] - s.centre).cross(f);
+        }
+        const Eigen::Matrix3d inertiaWorld = s.rotation * body.inertia * s.rotation.transpose();
+        const double damp = 0.5 * alpha * dtAverage;
+        s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
+        const Eigen::Vector3d gyroscopic = s.angularVelocity.cross(inertiaWorld * s.angularVelocity);
+        s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopic)) / (1 + damp);
+        s.centre += dt * s.velocity;
+        s.rotation = rotationFromVector(dt * s.angularVelocity) * s.rotation;
+        kinetic += 0.5 * body.mass * s.velocity.squaredNorm() + 0.5 * s.angularVelocity.dot(inertiaWorld * s.angularVelocity);
+    }
+    return kinetic;
+}
+
+void ExplicitSolver::step(double dt)
+{
+    if (!(dt > 0)) throw std::invalid_argument("ExplicitSolver::step: the time step must be positive");
+    const double t = state_.time;
+    const std::size_t nNodes = mass_.size();
+    const std::size_t nElements = mesh_.hexes.size();
+    const int threads = threadCount();
+    const bool first = state_.stepCount == 0;
+    const double dtAverage = first ? 0.5 * dt : 0.5 * (state_.previousStep + dt);
+    const double dtPrevious = first ? 0.0 : state_.previousStep;
+
+    // 1. Eigenstrain and internal forces at t_n.
+    for (std::size_t e = 0; e < nElements; ++e) {
+        const int h = eigenstrainOfElement_[e];
+        elementEigenstrain_[e] = h >= 0 ? eigenstrainHistories_[h].strainAt(t) : 0.0;
+    }
+    computeInternalForces(state_.position, state_.velocity, state_.elementRotation, internalForce_, &results_);
+    checkElements();
+    assembleExternalForces(t);
+
+    NodalVectors& x = state_.position;
+    NodalVectors& v = state_.velocity;
+    const NodalVectors& fint = internalForce_;
+    NodalVectors& fext = externalForce_;
+    const NodalVectors& fprev = state_.previousExternalForce;
+    const double alpha = options_.massDamping;
+    const double damp = 0.5 * alpha * dtAverage;
+
+    // 2. Work of the external forces over [t_(n-1), t_n] (trapezoidal, with the reactions of the
+    //    prescribed components added to fext below), and velocities of the free nodes.
+    std::vector<double> prescribedVelocity(constraints_.size());
+    for (std::size_t k = 0; k < constraints_.size(); ++k) {
+        const Constraint& c = constraints_[k];
+        const double reference = c.component == 0 ? mesh_.nodes.x[c.node] : (c.component == 1 ? mesh_.nodes.y[c.node] : mesh_.nodes.z[c.node]);
+        const double current = component(x, c.node, c.component);
+        const double target = c.displacement ? reference + (*c.displacement)(t + dt) : current;
+        const double vOld = component(v, c.node, c.component);
+        const double vNew = (target - current) / dt;
+        prescribedVelocity[k] = vNew;
+        const double m = mass_[c.node];
+        // The reaction R that satisfies m (vNew - vOld)/dt_avg = fext + R - fint - alpha m v_avg.
+        component(fext, c.node, c.component) = m * (vNew - vOld) / dtAverage + alpha * m * 0.5 * (vNew + vOld) +
+                                               component(fint, c.node, c.component);
+    }
+    const std::array<double, 4> workAndDamping = deterministicSum<4>(nNodes, threads, [&](std::size_t i) {
+        const Eigen::Vector3d old = v[i];
+        const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
+        if (bodyOfNode_[i] >= 0) return std::array<double, 4>{work, 0.0, 0.0, 0.0};
+        const double m = mass_[i];
+        Eigen::Vector3d residual = fext[i] - fint[i];
+        Eigen::Vector3d applied = fext[i];
+        for (int c = 0; c < 3; ++c)
+            if (constrained_[i] & (1u << c)) residual(c) = applied(c) = 0.0;
+        const Eigen::Vector3d accel = (fext[i] - fint[i]) / m;
+        const Eigen::Vector3d updated = ((1 - damp) * old + dtAverage * accel) / (1 + damp);
+        v.x[i] = updated.x();
+        v.y[i] = updated.y();
+        v.z[i] = updated.z();
+        return std::array<double, 4>{work, alpha * m * (0.5 * (old + updated)).squaredNorm() * dtAverage,
+                                     residual.squaredNorm(), applied.squaredNorm()};
+    });
+    outOfBalance_ = std::sqrt(workAndDamping[2]);
+    externalNorm_ = std::sqrt(workAndDamping[3]);
+    for (std::size_t k = 0; k < constraints_.size(); ++k)
+        component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
+
+    // 3. Rigid bodies (their nodes' forces go to them).
+    const std::vector<RigidBodyState> bodiesAtStart = state_.rigidBodies;
+    double kineticHalf = advanceRigidBodies(dtAverage, dt);
+    kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
+        return std::array<double, 1>{bodyOfNode_[i] >= 0 ? 0.0 : 0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
+    })[0];
+
+    // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
+    //    structure is near a static equilibrium; all free motion is stopped there.
+    double dissipated = workAndDamping[1];
+    const double kineticRaw = kineticHalf;
+    if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic) {
+        dissipated += kineticHalf;
+        kineticHalf = 0;
+        for (std::size_t i = 0; i < nNodes; ++i) {
+            if (bodyOfNode_[i] >= 0) continue;
+            for (int c = 0; c < 3; ++c)
+                if (!(constrained_[i] & (1u << c))) component(v, i, c) = 0.0;
+        }
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            state_.rigidBodies[b] = bodiesAtStart[b];
+            state_.rigidBodies[b].velocity.setZero();
+            state_.rigidBodies[b].angularVelocity.setZero();
+        }
+    }
+
+    // 5. Positions at t_(n+1).
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
+        if (bodyOfNode_[i] >= 0) continue;
+        x.x[i] += dt * v.x[i];
+        x.y[i] += dt * v.y[i];
+        x.z[i] += dt * v.z[i];
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const TiedBody& body = bodies_[b];
+        const RigidBodyState& s = state_.rigidBodies[b];
+        for (std::size_t k = 0; k < body.nodes.size(); ++k) {
+            const auto n = body.nodes[k];
+            const Eigen::Vector3d moved = s.centre + s.rotation * body.offsets[k];
+            v.x[n] = (moved.x() - x.x[n]) / dt;
+            v.y[n] = (moved.y() - x.y[n]) / dt;
+            v.z[n] = (moved.z() - x.z[n]) / dt;
+            x.x[n] = moved.x();
+            x.y[n] = moved.y();
+            x.z[n] = moved.z();
+        }
+    }
+
+    // 6. Energy account at t_n.
+    EnergyAccount& energy = state_.energy;
+    const std::array<double, 4> elementSums = deterministicSum<4>(nElements, threads, [&](std::size_t e) {
+        const double eigenWork = 0.5 * (state_.eigenstrainSensitivity[e] + results_.eigenstrainSensitivity[e]) *
+                                 (elementEigenstrain_[e] - state_.previousEigenstrain[e]);
+        return std::array<double, 4>{results_.strainEnergy[e], results_.hourglassEnergy[e], results_.hourglassPower[e], eigenWork};
+    });
+    energy.internal = elementSums[0];
+    energy.hourglass = elementSums[1];
+    energy.hourglassDissipation += elementSums[2] * dtAverage;
+    energy.eigenstrainWork += elementSums[3];
+    energy.externalWork += workAndDamping[0];
+    energy.damping += dissipated;
+    energy.kinetic = first ? state_.previousKinetic : 0.5 * (state_.previousKinetic + kineticRaw);
+    if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
+
+    state_.previousExternalForce.x = fext.x;
+    state_.previousExternalForce.y = fext.y;
+    state_.previousExternalForce.z = fext.z;
+    state_.eigenstrainSensitivity = results_.eigenstrainSensitivity;
+    state_.previousEigenstrain = elementEigenstrain_;
+    state_.previousKinetic = kineticHalf;
+    state_.previousStep = dt;
+    state_.time = t + dt;
+    ++state_.stepCount;
+    couplingForce_.setZero();
+    checkEnergy(dt);
+}
+
+void ExplicitSolver::restoreState(const SolverState& state)
+{
+    if (state.position.size() != mass_.size() || state.elementRotation.size() != mesh_.hexes.size() ||
+        state.rigidBodies.size() != bodies_.size())
+        throw std::invalid_argument("restoreState: the state belongs to a different model");
+    state_ = state;
+}
+
+// ---------------------------------------------------------------- time step
+
+double ExplicitSolver::criticalTimeStepEstimate() const
+{
+    const double pWave = moduli_.pWave();
+    const std::int64_t n = std::int64_t(mesh_.hexes.size());
+    double smallest = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : smallest) num_threads(threadCount())
+    for (std::int64_t e = 0; e < n; ++e) {
+        const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
+        const double volume = uniformGradient(xe).volume;
+        const double length = volume / largestFaceArea(xe);
+        smallest = std::min(smallest, length / std::sqrt(pWave / elementDensity_[e]));
+    }
+    return smallest;
+}
+
+double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
+{
+    const std::size_t n = mass_.size();
+    const NodalVectors& x0 = state_.position;
+    // Characteristic length for the finite-difference step.
+    double lengthScale = 0;
+    for (std::size_t i = 0; i < n; ++i) lengthScale = std::max(lengthScale, (x0[i] - x0[0]).norm());
+    NodalVectors u(n), xp(n), xm(n), fp(n), fm(n);
+    NodalVectors zeroVelocity(n);
+    // Deterministic start vector.
+    for (std::size_t i = 0; i < n; ++i) {
+        u.x[i] = std::sin(1.0 + 12.9898 * i);
+        u.y[i] = std::sin(2.0 + 78.233 * i);
+        u.z[i] = std::sin(3.0 + 37.719 * i);
+    }
+    auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)); };
+    double lambda = 0;
+    for (int it = 0; it < iterations; ++it) {
+        // Normalise in the mass norm.
+        double norm = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                if (!freeMask(i, c)) component(u, i, c) = 0;
+                norm += mass_[i] * component(u, i, c) * component(u, i, c);
+            }
+        norm = std::sqrt(norm);
+        const double h = 1e-7 * lengthScale;
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                component(u, i, c) /= norm;
+                component(xp, i, c) = component(x0, i, c) + h * component(u, i, c);
+                component(xm, i, c) = component(x0, i, c) - h * component(u, i, c);
+            }
+        auto rotations = state_.elementRotation;
+        computeInternalForces(xp, zeroVelocity, rotations, fp, nullptr);
+        rotations = state_.elementRotation;
+        computeInternalForces(xm, zeroVelocity, rotations, fm, nullptr);
+        // K u = (f(x + h u) - f(x - h u)) / 2h; Rayleigh quotient u.Ku (u is M-normalised).
+        lambda = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                const double ku = (component(fp, i, c) - component(fm, i, c)) / (2 * h);
+                lambda += component(u, i, c) * ku;
+                component(u, i, c) = ku / mass_[i];
+            }
+    }
+    return 2.0 / std::sqrt(lambda);
+}
+
+} // namespace softgrain::fem

@@ -1,0 +1,201 @@
+#pragma once
+// Total-Lagrangian explicit dynamics of the membrane: lumped mass, central differences, element
+// forces from the selected formulation and material, boundary conditions, rigid bodies, loads,
+// eigenstrain, damping, energy account. The coupled DEM-FEM solver drives it step by step:
+//
+//   ExplicitSolver fem(mesh, material, options);
+//   fem.fixNodes(mesh.nodesOf("fixed"));
+//   fem.tieRigidBody(mesh.nodesOf("tip"), RigidBodyProperties::box(7800, size, centre));
+//   fem.addEigenstrain(membraneElements, paperShrinkage(1.0));
+//   for (...) { add particle reactions into fem.externalForces(); fem.step(dt); read fem.positions(); }
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "fem/ElementKernels.hpp"
+#include "fem/Eigenstrain.hpp"
+#include "fem/EnergyAccount.hpp"
+#include "fem/Errors.hpp"
+#include "fem/Formulation.hpp"
+#include "fem/Material.hpp"
+#include "fem/RigidBody.hpp"
+#include "mesh/HexMesh.hpp"
+
+namespace softgrain::fem {
+
+// Per-node vectors, struct of arrays.
+struct NodalVectors {
+    std::vector<double> x, y, z;
+    explicit NodalVectors(std::size_t n = 0) : x(n, 0.0), y(n, 0.0), z(n, 0.0) {}
+    std::size_t size() const { return x.size(); }
+    Eigen::Vector3d operator[](std::size_t i) const { return {x[i], y[i], z[i]}; }
+    void add(std::size_t i, const Eigen::Vector3d& f) { x[i] += f.x(); y[i] += f.y(); z[i] += f.z(); }
+    void setZero();
+};
+
+using TimeFunction = std::function<double(double time)>;
+
+struct SolverOptions {
+    Formulation formulation = Formulation::onePointHourglass;
+    HourglassControl hourglass{};
+    double density = 1000.0;                 // kg/m^3
+    double timeStepSafetyFactor = 0.9;       // stableTimeStep() = factor * critical estimate
+    double massScalingTargetStep = 0.0;      // > 0: add mass to elements whose critical step is below it
+    double massDamping = 0.0;                // alpha [1/s]: damping force -alpha m v
+    bool kineticDamping = false;             // dynamic relaxation: zero velocities at kinetic-energy peaks
+    double energyBalanceTolerance = 0.05;    // relative balance error that stops the run
+    double energyCheckFloor = 0.0;           // energies below this (J) are not checked; 0: automatic
+    int threads = 0;                         // 0: OpenMP's default
+    int rotationIterations = 2;              // per step, co-rotational hourglass frame
+};
+
+// Everything that evolves, for restart.
+struct SolverState {
+    double time = 0, previousStep = 0;
+    std::int64_t stepCount = 0;
+    NodalVectors position, velocity, previousExternalForce;
+    std::vector<Eigen::Quaterniond> elementRotation;
+    std::vector<double> eigenstrainSensitivity, previousEigenstrain;   // per element, at t_(n-1)
+    std::vector<RigidBodyState> rigidBodies;
+    EnergyAccount energy;
+    double previousKinetic = 0;
+};
+
+class ExplicitSolver {
+public:
+    ExplicitSolver(const mesh::HexMesh& mesh, const Material& material, const SolverOptions& options);
+
+    // --- boundary conditions and loads (set up before the first step) ---
+    // Fix the chosen components of a node set (default: all three).
+    void fixNodes(std::span<const std::int32_t> nodes, std::array<bool, 3> components = {true, true, true});
+    // Prescribe displacement u_component(t) of a node set from the reference position.
+    void prescribeDisplacement(std::span<const std::int32_t> nodes, int component, TimeFunction displacement);
+    // Tie a node set to a rigid body; its own mass and inertia are added to the nodes' lumped mass.
+    // Returns the body's index.
+    std::size_t tieRigidBody(std::span<const std::int32_t> nodes, const RigidBodyProperties& body);
+    // Dead force on each node of a set, times factor(t) (1 if empty).
+    void addPointLoad(std::span<const std::int32_t> nodes, const Eigen::Vector3d& forcePerNode, TimeFunction factor = {});
+    // Dead traction (force per reference area) on a face group, times factor(t).
+    void addSurfaceTraction(const std::string& faceGroup, const Eigen::Vector3d& traction, TimeFunction factor = {});
+    // Follower pressure p(t) on a face group, acting on the current area against the face normal
+    // (the normal points out of the material, into the chamber: p > 0 inflates the chamber).
+    void addFollowerPressure(const std::string& faceGroup, TimeFunction pressure);
+    // Isotropic eigenstrain history on an element set (an element takes the last one given).
+    void addEigenstrain(std::span<const std::int32_t> elements, const EigenstrainHistory& history);
+
+    // --- the step ---
+    // Forces added by the coupling before a step; consumed and reset to zero by step().
+    NodalVectors& externalForces() { return couplingForce_; }
+    // Advance from t_n to t_n + dt. Throws InvertedElementError or InstabilityError.
+    void step(double dt);
+
+    // --- state ---
+    const NodalVectors& positions() const { return state_.position; }
+    // Velocities at the last half step t_n - dt/2 (central differences).
+    const NodalVectors& velocities() const { return state_.velocity; }
+    // Internal (resisting) nodal forces at the last step's start configuration.
+    const NodalVectors& internalForces() const { return internalForce_; }
+    const mesh::NodeCoordinates& referencePositions() const { return mesh_.nodes; }
+    const mesh::HexMesh& mesh() const { return mesh_; }
+    double time() const { return state_.time; }
+    std::int64_t stepCount() const { return state_.stepCount; }
+    // Energy account at the start of the last step (t_n).
+    const EnergyAccount& energy() const { return state_.energy; }
+    // Norm of the out-of-balance force (external - internal) over the free components at t_n, and
+    // of the external force there: their ratio is the convergence measure of a quasi-static run.
+    double outOfBalanceForce() const { return outOfBalance_; }
+    double externalForceNorm() const { return externalNorm_; }
+    const RigidBodyState& rigidBody(std::size_t index) const { return state_.rigidBodies.at(index); }
+    std::span<const double> nodalMasses() const { return mass_; }
+    double addedMass() const { return addedMass_; }   // by mass scaling, kg
+    double totalMass() const;
+
+    // Smallest element estimate L_e / c_d on the current configuration, L_e = V / A_max, with c_d
+    // the dilatational wave speed of the (mass-scaled) element; no safety factor.
+    double criticalTimeStepEstimate() const;
+    double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStepEstimate(); }
+    // The exact limit 2/omega_max of the linearised system at the current configuration, by power
+    // iteration on M^-1 K (each iteration two force evaluations): for checking the estimate.
+    double criticalTimeStepByPowerIteration(int iterations = 200) const;
+
+    SolverState saveState() const { return state_; }
+    void restoreState(const SolverState& state);
+
+    const SolverOptions& options() const { return options_; }
+
+private:
+    struct Constraint {
+        std::int32_t node;
+        int component;
+        const TimeFunction* displacement;   // null: fixed
+    };
+    struct TiedBody {
+        RigidBodyProperties properties;
+        std::vector<std::int32_t> nodes;
+        std::vector<Eigen::Vector3d> offsets;   // node - centre at tie time, body axes
+        double mass;
+        Eigen::Matrix3d inertia;                // body axes, nodes' lumped masses included
+    };
+    struct NodalLoad {
+        std::vector<std::int32_t> nodes;
+        std::vector<Eigen::Vector3d> forces;
+        TimeFunction factor;
+    };
+    struct Pressure {
+        std::vector<mesh::Quad> faces;
+        TimeFunction pressure;
+    };
+
+    // Per-element results of one force evaluation, for the energy account and the health check.
+    struct ElementResults {
+        std::vector<double> strainEnergy, hourglassEnergy, hourglassPower, eigenstrainSensitivity, minJacobian;
+        void resize(std::size_t n);
+    };
+    void computeInternalForces(const NodalVectors& x, const NodalVectors& v, std::vector<Eigen::Quaterniond>& rotation,
+                               NodalVectors& force, ElementResults* results) const;
+    template <class MaterialModel>
+    void elementLoop(const MaterialModel& material, const NodalVectors& x, const NodalVectors& v,
+                     std::vector<Eigen::Quaterniond>& rotation, NodalVectors& force, ElementResults* results) const;
+    void assembleExternalForces(double time);
+    double advanceRigidBodies(double dtAverage, double dt);   // returns kinetic energy at the half step
+    void checkElements() const;
+    void checkEnergy(double dt) const;
+    int threadCount() const;
+
+    mesh::HexMesh mesh_;
+    Material material_;
+    SmallStrainModuli moduli_;
+    SolverOptions options_;
+    std::vector<std::vector<std::int32_t>> colours_;
+    std::vector<OnePointElement> onePoint_;
+    std::vector<FullElement> full_;
+    std::vector<double> elementDensity_;   // after mass scaling
+    std::vector<double> mass_;             // lumped nodal mass (rigid-body nodes: their share)
+    double addedMass_ = 0;
+
+    std::vector<Constraint> constraints_;
+    std::vector<std::unique_ptr<TimeFunction>> displacementLaws_;
+    std::vector<std::uint8_t> constrained_;   // per node, bit c set: component c is prescribed
+    std::vector<std::int32_t> bodyOfNode_;     // -1: free
+    std::vector<TiedBody> bodies_;
+    std::vector<NodalLoad> loads_;
+    std::vector<Pressure> pressures_;
+    std::vector<EigenstrainHistory> eigenstrainHistories_;
+    std::vector<std::int32_t> eigenstrainOfElement_;   // -1: none
+    std::vector<double> elementEigenstrain_;
+
+    SolverState state_;
+    NodalVectors internalForce_, couplingForce_, externalForce_;
+    ElementResults results_;
+    double energyFloor_ = 0;
+    double outOfBalance_ = 0, externalNorm_ = 0;
+};
+
+} // namespace softgrain::fem

@@ -79,6 +79,7 @@ void DemSimulation::computeForces()
         pairTorqueSecond_.resize(partner.size());
     }
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    const bool threaded = n >= settings_.minimumParticlesForThreads;
 
     withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
         // Force on i, torques on i and j of pair (i, j); false when the pair does not touch.
@@ -154,7 +155,7 @@ void DemSimulation::computeForces()
         };
 
         if (deterministic) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (threaded)
             for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k)
                     if (!pairContact(i, static_cast<std::size_t>(partner[k]), history[k], pairForce_[k],
@@ -165,7 +166,7 @@ void DemSimulation::computeForces()
                     }
             const auto transposedStart = neighbours_.transposedStart();
             const auto transposedPair = neighbours_.transposedPair();
-#pragma omp parallel
+#pragma omp parallel if (threaded)
             {
                 auto& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
@@ -201,7 +202,7 @@ void DemSimulation::computeForces()
                 p.fx[i] += forceI.x; p.fy[i] += forceI.y; p.fz[i] += forceI.z;
                 p.tx[i] += torqueI.x; p.ty[i] += torqueI.y; p.tz[i] += torqueI.z;
             }
-#pragma omp parallel
+#pragma omp parallel if (threaded)
             {
                 auto& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)

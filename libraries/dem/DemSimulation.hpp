@@ -39,6 +39,9 @@ struct DemSettings {
     double skin = 0.0;      // neighbour-list skin, m (e.g. 0.1 to 0.2 of the smallest diameter)
     Vec3 gravity;           // m/s^2
     ForceAccumulation accumulation = ForceAccumulation::deterministic;
+    // Below this many particles the loops run on one thread: waking threads costs more than a
+    // small scene's whole step (and oversubscribed cores make it far worse).
+    std::size_t minimumParticlesForThreads = 2000;
 };
 
 class DemSimulation {

@@ -1,3 +1,4 @@
+#include "dem/Parallel.hpp"
 #include "dem/NeighbourList.hpp"
 
 #include <algorithm>
@@ -20,7 +21,7 @@ bool NeighbourList::needsRebuild(const ParticleData& p) const
     const double halfSkin = 0.5 * skin_;
     const std::size_t n = p.size();
     bool exceeded = false;
-#pragma omp parallel for reduction(|| : exceeded) schedule(static)
+#pragma omp parallel for reduction(|| : exceeded) schedule(static) if (n >= minimumParallelSize)
     for (std::size_t i = 0; i < n; ++i) {
         const double dx = p.x[i] - builtX_[i], dy = p.y[i] - builtY_[i], dz = p.z[i] - builtZ_[i];
         const double growth = std::max(0.0, p.radius[i] - builtRadius_[i]);
@@ -64,7 +65,7 @@ void NeighbourList::rebuild(const ParticleData& p)
     };
 
     std::vector<std::size_t> newRowStart(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= minimumParallelSize)
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t count = 0;
         visitPartners(i, [&](int) { ++count; });
@@ -75,7 +76,7 @@ void NeighbourList::rebuild(const ParticleData& p)
     std::vector<int> newPartner(newRowStart[n]);
     std::vector<Vec3> newHistory(newRowStart[n]);
     const std::size_t oldCount = particleCount();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= minimumParallelSize)
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t slot = newRowStart[i];
         visitPartners(i, [&](int other) { newPartner[slot++] = other; });

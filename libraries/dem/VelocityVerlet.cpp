@@ -1,3 +1,4 @@
+#include "dem/Parallel.hpp"
 #include "dem/VelocityVerlet.hpp"
 
 namespace softgrain::dem {
@@ -6,7 +7,7 @@ void kick(ParticleData& p, double dt, const Vec3& g)
 {
     const double half = 0.5 * dt;
     const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minimumParallelSize)
     for (std::size_t i = 0; i < n; ++i) {
         const double inverseMass = 1.0 / p.mass[i];
         const double inverseInertia = 1.0 / p.inertia[i];
@@ -23,7 +24,7 @@ void kickAndDrift(ParticleData& p, double dt, const Vec3& g)
 {
     kick(p, dt, g);
     const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minimumParallelSize)
     for (std::size_t i = 0; i < n; ++i) {
         p.x[i] += dt * p.vx[i];
         p.y[i] += dt * p.vy[i];

@@ -1,0 +1,137 @@
+// Tangential Mindlin contact with Coulomb cap: oblique impacts and a sphere on an incline.
+#include "DemTestScenes.hpp"
+
+#include "dem/EffectiveProperties.hpp"
+#include "dem/TimeStep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace softgrain::dem {
+namespace {
+
+struct Rebound {
+    double tangentialSpeed = 0.0; // of the centre, after contact
+    double angularSpeed = 0.0;    // about the axis that rolling would turn
+};
+
+// An elastic (e = 1) sphere hits a plane at speed v and incidence angle theta from the normal,
+// without initial spin (Chung & Ooi 2011, Test 6 style: constant speed, varying angle).
+Rebound obliqueImpact(double incidenceDegrees, double friction)
+{
+    const Material material = test::particleMaterial();
+    const MaterialTable materials{material};
+    const double radius = 2e-3, speed = 1.0;
+    const double theta = incidenceDegrees * M_PI / 180.0;
+    const double vn = speed * std::cos(theta), vt = speed * std::sin(theta);
+    ParticleData particles;
+    const double mass = material.density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    const double tc = hertzContactTime(mass, radius, pairElasticity(material, material).effectiveModulus, vn);
+    const double dt = tc / 1000.0;
+    particles.addSphere({0.0, 0.0, radius + 2.0 * vn * dt}, radius, 0, materials, 0, {vt, 0.0, -vn});
+    DemSimulation sim(particles, materials, test::hertzMindlin(1.0, friction), {dt, 0.1 * radius, {}});
+    sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
+    bool touched = false;
+    for (int step = 0; step < 20000; ++step) {
+        sim.step();
+        const bool inContact = sim.particles().z[0] < radius;
+        touched = touched || inContact;
+        if (touched && !inContact)
+            break;
+    }
+    EXPECT_TRUE(touched);
+    // Friction against +x sliding acts at the bottom point and spins the sphere about +y.
+    return {sim.particles().vx[0], sim.particles().wy[0]};
+}
+
+// Reference: rigid-body Coulomb impact theory (Maw, Barber & Fawcett 1976; Chung & Ooi 2011,
+// Sec. 3.6). With restitution e the normal impulse is (1+e) m v_n. A solid sphere without
+// initial spin slides throughout the contact when tan(theta) > 7/2 f (1+e); then the tangential
+// impulse is f (1+e) m v_n, so v_t' = v_t - f (1+e) v_n and w' r = 5/2 f (1+e) v_n.
+// Below that angle the contact sticks for part of the impact and the tangential impulse is
+// smaller than Coulomb's. Tolerance: 2% in the sliding regime (the requirement).
+TEST(ObliqueImpact, SlidingRegimeMatchesCoulombAndStickingRegimeStaysBelowIt)
+{
+    const double f = 0.3, e = 1.0, radius = 2e-3, speed = 1.0;
+    const double slidingThreshold = std::atan(3.5 * f * (1.0 + e)) * 180.0 / M_PI; // about 64.5 deg
+    for (const double angle : {5.0, 15.0, 30.0, 45.0, 70.0, 75.0, 80.0, 85.0}) {
+        const Rebound r = obliqueImpact(angle, f);
+        const double theta = angle * M_PI / 180.0;
+        const double vn = speed * std::cos(theta), vt = speed * std::sin(theta);
+        const double coulombSpin = 2.5 * f * (1.0 + e) * vn / radius;
+        const double coulombTangential = vt - f * (1.0 + e) * vn;
+        std::printf("incidence %4.1f deg: w' r / (Coulomb) = %.4f, v_t' / (Coulomb) = %.4f, rebound angle %.2f deg\n",
+                    angle, r.angularSpeed / coulombSpin, r.tangentialSpeed / coulombTangential,
+                    std::atan2(r.tangentialSpeed, e * vn) * 180.0 / M_PI);
+        if (angle > slidingThreshold + 5.0) {
+            EXPECT_NEAR(r.angularSpeed / coulombSpin, 1.0, 0.02) << angle;
+            EXPECT_NEAR(r.tangentialSpeed / coulombTangential, 1.0, 0.02) << angle;
+        } else if (angle < 0.5 * slidingThreshold) {
+            // Sticking: the tangential impulse, measured by the spin, is clearly below Coulomb's.
+            EXPECT_LT(r.angularSpeed / coulombSpin, 0.9) << angle;
+        }
+    }
+}
+
+struct SlopeMotion {
+    double acceleration = 0.0;   // of the centre along the slope
+    double slipVelocity = 0.0;   // of the contact point along the slope, at the end
+    double travelled = 0.0;      // along the slope
+};
+
+// A sphere released on a plane tilted by theta (gravity rotated instead of the plane).
+SlopeMotion onIncline(double tanTheta, double friction, bool rotationLocked)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double radius = 2e-3, g = 9.81;
+    const double theta = std::atan(tanTheta);
+    ParticleData particles;
+    particles.addSphere({0.0, 0.0, radius}, radius, 0, materials);
+    if (rotationLocked)
+        particles.inertia[0] = 1e30; // a block that cannot roll
+    DemSimulation sim(particles, materials, test::hertzMindlin(0.5, friction),
+                      {2e-7, 0.1 * radius, {g * std::sin(theta), 0.0, -g * std::cos(theta)}});
+    sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
+    sim.run(10000); // 2 ms: the normal oscillation of the first touch has died out
+    const double v1 = sim.particles().vx[0], t1 = sim.time(), x1 = sim.particles().x[0];
+    sim.run(10000);
+    const auto& p = sim.particles();
+    const double arm = radius - (radius - p.z[0]);
+    return {(p.vx[0] - v1) / (sim.time() - t1), p.vx[0] - p.wy[0] * arm, p.x[0] - x1};
+}
+
+// Reference: rigid-body statics and dynamics on an incline. A block (no rotation) sticks when
+// tan(theta) < f and slides with a = g (sin - f cos) above. A free solid sphere rolls without
+// slip when tan(theta) < 7/2 f, with a = 5/7 g sin(theta), and slips with a = g (sin - f cos)
+// above. Tolerances: 1% on accelerations; "sticks" means the block creeps less than 1e-9 m in
+// 2 ms (gravity alone would move it 1e-5 m).
+TEST(Incline, BlockSticksBelowFrictionAngleAndSlidesAbove)
+{
+    const double f = 0.4, g = 9.81;
+    const SlopeMotion stuck = onIncline(0.9 * f, f, true);
+    EXPECT_LT(std::abs(stuck.travelled), 1e-9);
+    const double tanTheta = 1.2 * f, theta = std::atan(tanTheta);
+    const SlopeMotion sliding = onIncline(tanTheta, f, true);
+    EXPECT_NEAR(sliding.acceleration / (g * (std::sin(theta) - f * std::cos(theta))), 1.0, 0.01);
+}
+
+TEST(Incline, SphereRollsWithoutSlipBelowSevenHalvesFrictionAndSlipsAbove)
+{
+    const double f = 0.2, g = 9.81;
+    {
+        const double theta = std::atan(0.8 * 3.5 * f);
+        const SlopeMotion rolling = onIncline(std::tan(theta), f, false);
+        EXPECT_NEAR(rolling.acceleration / (5.0 / 7.0 * g * std::sin(theta)), 1.0, 0.01);
+        EXPECT_LT(std::abs(rolling.slipVelocity), 1e-3 * 5.0 / 7.0 * g * std::sin(theta) * 4e-3);
+    }
+    {
+        const double theta = std::atan(1.3 * 3.5 * f);
+        const SlopeMotion slipping = onIncline(std::tan(theta), f, false);
+        EXPECT_NEAR(slipping.acceleration / (g * (std::sin(theta) - f * std::cos(theta))), 1.0, 0.01);
+    }
+}
+
+} // namespace
+} // namespace softgrain::dem

@@ -1,0 +1,147 @@
+// Particle contact with triangulated walls: one contact per physical contact across shared
+// edges, continuous forces while sliding over them, and node reactions that balance the particle.
+#include "DemTestScenes.hpp"
+
+#include "dem/EffectiveProperties.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace softgrain::dem {
+namespace {
+
+constexpr double radius = 2e-3;
+
+double hertzForce(double overlap)
+{
+    const Material m = test::particleMaterial();
+    return 4.0 / 3.0 * pairElasticity(m, m).effectiveModulus * std::sqrt(radius) * std::pow(overlap, 1.5);
+}
+
+// Two unit squares side by side in z = 0, each split along a diagonal: four triangles, the
+// squares share the edge x = 0.
+TriangulatedWall twoSquares(double halfWidth)
+{
+    const double L = halfWidth;
+    return TriangulatedWall({-L, 0.0, 0.0, -L, L, L}, {-L, -L, L, L, -L, L}, {0, 0, 0, 0, 0, 0},
+                            {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}}, 0);
+}
+
+// Reference: a sphere pressed by a fixed overlap onto a flat surface feels the Hertz force of
+// that overlap wherever it is; sliding at the Coulomb limit it feels f F_n. The surface being
+// made of triangles must not show: tolerance 1e-12 relative on the normal force (round-off), no
+// step-to-step jump in the tangential force larger than 1e-6 of it, one contact at all times.
+TEST(TriangulatedWall, SphereSlidingOverSharedEdgesFeelsSmoothSingleForce)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double overlap = 1e-6, friction = 0.4, L = 5.0 * radius, speed = 0.2, dt = 1e-6;
+    ParticleData particles;
+    particles.addSphere({-0.6 * L, 0.3 * L, radius - overlap}, radius, 0, materials, 0, {speed, 0.0, 0.0});
+    // Undamped (e = 1), so that the sliding force is exactly f F_n.
+    DemSimulation sim(particles, materials, test::hertzMindlin(1.0, friction), {dt, 0.1 * radius, {}});
+    auto& wall = sim.triangulatedWall(sim.addTriangulatedWall(twoSquares(L)));
+    const double expectedNormal = hertzForce(overlap);
+    double previousTangential = 0.0;
+    int edgesCrossed = 0, previousTriangle = -1;
+    const int steps = static_cast<int>(1.2 * L / (speed * dt));
+    for (int step = 0; step < steps; ++step) {
+        sim.particles().x[0] += speed * dt; // prescribed sliding at constant speed and depth
+        sim.computeForces();
+        const auto contacts = wall.contactsOf(0);
+        ASSERT_EQ(contacts.size(), 1u) << "at x = " << sim.particles().x[0];
+        if (previousTriangle >= 0 && contacts[0].triangle != previousTriangle)
+            ++edgesCrossed;
+        previousTriangle = contacts[0].triangle;
+        const Vec3 f = sim.particles().force(0);
+        EXPECT_NEAR(f.z / expectedNormal, 1.0, 1e-12);
+        // Once the spring reaches the Coulomb limit the force stays at -f F_n.
+        if (std::abs(f.x) > 0.999 * friction * f.z) {
+            if (previousTangential != 0.0) {
+                EXPECT_NEAR(f.x, previousTangential, 1e-6 * std::abs(f.x)) << "at x = " << sim.particles().x[0];
+            }
+            previousTangential = f.x;
+        }
+        // Linear momentum: the nodes carry exactly minus the particle's wall force.
+        const Vec3 reaction = wall.totalNodeForce();
+        EXPECT_NEAR(reaction.x, -f.x, 1e-12 * expectedNormal);
+        EXPECT_NEAR(reaction.z, -f.z, 1e-12 * expectedNormal);
+    }
+    // The path y = 0.3 L, x from -0.6 L to 0.6 L crosses the left square's diagonal (x = -0.35 L)
+    // and the shared edge (x = 0); the right square's diagonal (x = 0.65 L) lies beyond its end.
+    // A spring lost at a crossing would drop the force to k_t v dt, well below f F_n.
+    EXPECT_EQ(edgesCrossed, 2);
+    EXPECT_NEAR(std::abs(previousTangential) / (friction * expectedNormal), 1.0, 1e-9);
+}
+
+// Reference: Hertz contact of a sphere with a straight edge is not a standard result, but the
+// count is: a sphere above a convex ridge touches the ridge once; in a concave valley it touches
+// both faces. Geometry: two faces inclined by 30 degrees meeting along the y axis.
+TEST(TriangulatedWall, RidgeGivesOneContactValleyGivesTwo)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double L = 5.0 * radius, drop = L * std::tan(30.0 * M_PI / 180.0), overlap = 1e-6;
+    for (const bool ridge : {true, false}) {
+        const double side = ridge ? -drop : drop;
+        TriangulatedWall roof({-L, 0.0, 0.0, -L, L, L}, {-L, -L, L, L, -L, L}, {side, 0, 0, side, side, side},
+                              {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}}, 0);
+        ParticleData particles;
+        const double height = ridge ? radius - overlap : (radius - overlap) / std::cos(30.0 * M_PI / 180.0);
+        particles.addSphere({0.0, 0.1 * L, height}, radius, 0, materials);
+        DemSimulation sim(particles, materials, test::hertzMindlin(0.5, 0.4), {1e-7, 0.1 * radius, {}});
+        auto& wall = sim.triangulatedWall(sim.addTriangulatedWall(std::move(roof)));
+        sim.computeForces();
+        ASSERT_EQ(wall.contactsOf(0).size(), ridge ? 1u : 2u);
+        const Vec3 f = sim.particles().force(0);
+        // Ridge: the edge alone pushes straight up with the Hertz force of the overlap. Valley:
+        // each face pushes along its normal; the horizontal parts cancel.
+        const double expected = ridge ? hertzForce(overlap) : 2.0 * hertzForce(overlap) * std::cos(30.0 * M_PI / 180.0);
+        EXPECT_NEAR(f.z / expected, 1.0, 1e-9);
+        EXPECT_NEAR(f.x / expected, 0.0, 1e-9);
+    }
+}
+
+// Reference: Newton's third law through the barycentric weights. A moving, tilted mesh under a
+// cloud of particles: the sum of node reactions equals minus the sum of the particles' wall
+// forces to round-off (1e-12 relative), and so does the moment about the origin.
+TEST(TriangulatedWall, NodeReactionsConserveMomentumAndMoment)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double L = 20.0 * radius;
+    TriangulatedWall floor({-L, L, L, -L}, {-L, -L, L, L}, {0.0, 0.1 * L, 0.0, -0.1 * L}, {{0, 1, 2}, {0, 2, 3}}, 0);
+    ParticleData particles;
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j) {
+            const double x = -0.8 * L + 0.4 * L * i, y = -0.8 * L + 0.4 * L * j;
+            const double surface = 0.05 * (x - y); // the plane through the four nodes
+            particles.addSphere({x, y, surface + 0.9 * radius}, radius, 0, materials, 0, {0.01, -0.02, 0.0});
+        }
+    DemSimulation sim(particles, materials, test::hertzMindlin(0.5, 0.4), {1e-7, 0.1 * radius, {}});
+    auto& wall = sim.triangulatedWall(sim.addTriangulatedWall(std::move(floor), WallMotion::nodeVelocities));
+    std::vector<double> v(4, 0.003);
+    wall.setNodeVelocities(v, v, v);
+    sim.run(50);
+    Vec3 particleForce, particleMoment, nodeMoment;
+    std::size_t contacts = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        for (const auto& c : wall.contactsOf(i)) {
+            particleForce += c.force;
+            particleMoment += cross(c.point, c.force);
+            ++contacts;
+        }
+    for (std::size_t n = 0; n < wall.nodeCount(); ++n)
+        nodeMoment += cross(wall.node(n), {wall.nodeForceX()[n], wall.nodeForceY()[n], wall.nodeForceZ()[n]});
+    ASSERT_GT(contacts, 10u);
+    const Vec3 reaction = wall.totalNodeForce();
+    const double scale = norm(particleForce);
+    EXPECT_NEAR(reaction.x, -particleForce.x, 1e-12 * scale);
+    EXPECT_NEAR(reaction.y, -particleForce.y, 1e-12 * scale);
+    EXPECT_NEAR(reaction.z, -particleForce.z, 1e-12 * scale);
+    const double momentScale = norm(particleMoment);
+    EXPECT_NEAR(nodeMoment.x, -particleMoment.x, 1e-10 * momentScale);
+    EXPECT_NEAR(nodeMoment.y, -particleMoment.y, 1e-10 * momentScale);
+    EXPECT_NEAR(nodeMoment.z, -particleMoment.z, 1e-10 * momentScale);
+}
+
+} // namespace
+} // namespace softgrain::dem

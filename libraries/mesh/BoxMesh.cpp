@@ -6,7 +6,7 @@ namespace softgrain::mesh {
 
 HexMesh boxMesh(const Eigen::Vector3d& origin, const Eigen::Vector3d& size, std::array<int, 3> cells)
 {
-    const auto [nx, ny, nz] = cells;
+    const int nx = cells[0], ny = cells[1], nz = cells[2];
     if (nx < 1 || ny < 1 || nz < 1) throw std::invalid_argument("boxMesh: every cell count must be at least 1");
     if ((size.array() <= 0.0).any()) throw std::invalid_argument("boxMesh: every size must be positive");
 

@@ -1,5 +1,6 @@
 #include "mesh/MshReader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -17,10 +18,7 @@ using core::InputError;
 // Reads whitespace-separated items line by line, so that every error can name its line.
 class LineReader {
 public:
-    explicit LineReader(const std::filesystem::path& file) : file_(file.string()), in_(file)
-    {
-        if (!in_) throw InputError({file_, 0}, "", "cannot open mesh file (run gripperMesh first?)");
-    }
+    LineReader(std::istream& in, std::string file) : file_(std::move(file)), in_(in) {}
 
     bool nextLine()
     {
@@ -59,7 +57,7 @@ public:
 
 private:
     std::string file_;
-    std::ifstream in_;
+    std::istream& in_;
     std::string text_;
     std::istringstream items_;
     int line_ = 0;
@@ -93,7 +91,14 @@ void readEntities(LineReader& r, Entities& entities)
 
 HexMesh readMsh(const std::filesystem::path& file)
 {
-    LineReader r(file);
+    std::ifstream in(file);
+    if (!in) throw InputError({file.string(), 0}, "", "cannot open mesh file (run gripperMesh first?)");
+    return readMsh(in, file.string());
+}
+
+HexMesh readMsh(std::istream& in, const std::string& name)
+{
+    LineReader r(in, name);
     std::map<std::pair<int, int>, std::string> physicalNames;   // (dim, tag) -> name
     Entities entities;
     std::unordered_map<std::size_t, std::int32_t> nodeIndex;    // gmsh node tag -> our index
@@ -128,15 +133,21 @@ HexMesh readMsh(const std::filesystem::path& file)
             r.requireLine("the node counts");
             const auto blocks = r.read<std::size_t>("a block count");
             const auto total = r.read<std::size_t>("a node count");
-            mesh.nodes.x.reserve(total); mesh.nodes.y.reserve(total); mesh.nodes.z.reserve(total);
+            // Counts from the file are not trusted for allocation: a corrupt header must give an
+            // error at its line, not an allocation failure.
+            const std::size_t reserve = std::min<std::size_t>(total, 1u << 22);
+            mesh.nodes.x.reserve(reserve); mesh.nodes.y.reserve(reserve); mesh.nodes.z.reserve(reserve);
             for (std::size_t b = 0; b < blocks; ++b) {
                 r.requireLine("a node block header");
                 r.read<int>("an entity dimension");
                 r.read<int>("an entity tag");
                 if (r.read<int>("the parametric flag") != 0) throw r.error("parametric node coordinates are not supported");
                 const auto count = r.read<std::size_t>("a node count");
-                std::vector<std::size_t> tags(count);
-                for (auto& t : tags) { r.requireLine("a node tag"); t = r.read<std::size_t>("a node tag"); }
+                std::vector<std::size_t> tags;
+                for (std::size_t k = 0; k < count; ++k) {
+                    r.requireLine("a node tag");
+                    tags.push_back(r.read<std::size_t>("a node tag"));
+                }
                 for (const auto t : tags) {
                     r.requireLine("node coordinates");
                     const double x = r.read<double>("x"), y = r.read<double>("y"), z = r.read<double>("z");
@@ -178,7 +189,6 @@ HexMesh readMsh(const std::filesystem::path& file)
             sawElements = true;
         }
     }
-    const std::string name = file.string();
     if (!sawFormat) throw InputError({name, 0}, "", "no $MeshFormat section: not a gmsh .msh file");
     if (!sawNodes || !sawElements) throw InputError({name, 0}, "", "no $Nodes or $Elements section (truncated file?)");
     if (hexTags.empty()) throw InputError({name, 0}, "", "no hexahedra: the membrane volume is missing");

@@ -5,6 +5,7 @@
 // Only 8-node hexahedra (type 5) in a 3-D physical group and 4-node quadrilaterals (type 3) in
 // 2-D physical groups are kept; the quads' orientation is made to point out of the material.
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@ namespace softgrain::mesh {
 
 // Throws core::InputError naming the file and line for a missing, truncated or malformed file.
 HexMesh readMsh(const std::filesystem::path& file);
+// The same from a stream; `name` is what errors call the file.
+HexMesh readMsh(std::istream& in, const std::string& name);
 
 // Throws core::InputError when any of the named face groups is missing, listing those present.
 void requireFaceGroups(const HexMesh& mesh, const std::filesystem::path& file, const std::vector<std::string>& names);

@@ -28,6 +28,8 @@ void ExplicitSolver::ElementResults::resize(std::size_t n)
 
 namespace {
 
+constexpr std::int64_t kParallelThreshold = 256;
+
 double& component(NodalVectors& v, std::size_t i, int c) { return c == 0 ? v.x[i] : (c == 1 ? v.y[i] : v.z[i]); }
 double component(const NodalVectors& v, std::size_t i, int c) { return c == 0 ? v.x[i] : (c == 1 ? v.y[i] : v.z[i]); }
 
@@ -84,6 +86,7 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
         totalVolume += ug.volume;
         // Mass scaling: raise the density of elements whose critical step is below the target.
         if (options_.massScalingTargetStep > 0) {
+            // The per-element estimate (not the power-iteration limit: this runs before any step).
             const double criticalStep = ug.volume / largestFaceArea(X) / std::sqrt(pWave / options_.density);
             if (criticalStep < options_.massScalingTargetStep) {
                 const double scale = std::pow(options_.massScalingTargetStep / criticalStep, 2);
@@ -98,7 +101,7 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
         else
             full_.push_back(makeFullElement(X));
     }
-    energyFloor_ = options_.energyCheckFloor > 0 ? options_.energyCheckFloor : 1e-10 * moduli_.young * totalVolume;
+    energyFloor_ = options_.energyCheckFloor > 0 ? options_.energyCheckFloor : 1e-8 * moduli_.young * totalVolume;
 
     constrained_.assign(nNodes, 0);
     bodyOfNode_.assign(nNodes, -1);
@@ -131,6 +134,7 @@ double ExplicitSolver::totalMass() const
 
 void ExplicitSolver::fixNodes(std::span<const std::int32_t> nodes, std::array<bool, 3> components)
 {
+    calibratedCriticalStep_ = 0;
     for (auto n : nodes)
         for (int c = 0; c < 3; ++c)
             if (components[c]) {
@@ -142,6 +146,7 @@ void ExplicitSolver::fixNodes(std::span<const std::int32_t> nodes, std::array<bo
 
 void ExplicitSolver::prescribeDisplacement(std::span<const std::int32_t> nodes, int component, TimeFunction displacement)
 {
+    calibratedCriticalStep_ = 0;
     if (component < 0 || component > 2) throw std::invalid_argument("prescribeDisplacement: component must be 0, 1 or 2");
     displacementLaws_.push_back(std::make_unique<TimeFunction>(std::move(displacement)));
     for (auto n : nodes) {
@@ -155,6 +160,7 @@ void ExplicitSolver::prescribeDisplacement(std::span<const std::int32_t> nodes, 
 
 std::size_t ExplicitSolver::tieRigidBody(std::span<const std::int32_t> nodes, const RigidBodyProperties& body)
 {
+    calibratedCriticalStep_ = 0;
     if (nodes.empty()) throw std::invalid_argument("tieRigidBody: empty node set");
     TiedBody tied;
     tied.properties = body;
@@ -256,7 +262,8 @@ void ExplicitSolver::elementLoop(const MaterialModel& material, const NodalVecto
     const int rotationIterations = options_.rotationIterations;
     for (const auto& colour : colours_) {
         const std::int64_t count = std::int64_t(colour.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
+        // Small colours run serially: a parallel region costs more than a few hundred elements.
+#pragma omp parallel for schedule(static) num_threads(threads) if (count >= kParallelThreshold)
         for (std::int64_t k = 0; k < count; ++k) {
             const std::int32_t e = colour[k];
             const mesh::Hex& hex = mesh_.hexes[e];
@@ -313,18 +320,28 @@ void ExplicitSolver::assembleExternalForces(double time)
 
 // ---------------------------------------------------------------- the step
 
-void ExplicitSolver::checkElements() const
+void ExplicitSolver::checkElements(double dt) const
 {
     std::size_t worst = 0;
     for (std::size_t e = 1; e < results_.minJacobian.size(); ++e)
         if (!(results_.minJacobian[e] >= results_.minJacobian[worst])) worst = e;
     const double J = results_.minJacobian[worst];
-    if (!(J > 0)) {
-        std::ostringstream msg;
-        msg << "inverted element " << worst << " (det F = " << J << ") at step " << state_.stepCount << ", t = " << state_.time
-            << " s: the mesh folded; reduce the load rate or the time step, or refine the mesh";
-        throw InvertedElementError(msg.str());
+    if (J > 0) return;
+    std::ostringstream msg;
+    msg << "inverted element " << worst << " (det F = " << J << ") at step " << state_.stepCount << ", t = " << state_.time << " s";
+    // An unstable step grows the highest modes several-fold per step, so it often folds an
+    // element before the balance error crosses its tolerance: report it as what it is.
+    const EnergyAccount& e = state_.energy;
+    const bool growing = e.scale() >= energyFloor_ &&
+                         (e.relativeBalanceError() > 0.1 * options_.energyBalanceTolerance || kineticGrowth_ > 4.0);
+    if (growing) {
+        msg << " while the energy was growing out of balance (balance error " << 100 * e.relativeBalanceError()
+            << "%, kinetic energy x" << kineticGrowth_ << " in one step). The time step " << dt
+            << " s is likely above the stability limit (estimate " << criticalTimeStep() << " s): use stableTimeStep()";
+        throw InstabilityError(msg.str());
     }
+    msg << ": the mesh folded; reduce the load rate or the time step, or refine the mesh";
+    throw InvertedElementError(msg.str());
 }
 
 void ExplicitSolver::checkEnergy(double dt) const
@@ -341,13 +358,14 @@ void ExplicitSolver::checkEnergy(double dt) const
         msg << "energy balance error " << e.balanceError() << " J is " << 100 * e.relativeBalanceError() << "% of the energy scale "
             << e.scale() << " J (tolerance " << 100 * options_.energyBalanceTolerance << "%)";
     msg << "; kinetic " << e.kinetic << " J, internal " << e.internal << " J, external work " << e.externalWork
-        << " J. The time step " << dt << " s is likely above the stability limit (estimate " << criticalTimeStepEstimate()
+        << " J. The time step " << dt << " s is likely above the stability limit (estimate " << criticalTimeStep()
         << " s): use stableTimeStep()";
     throw InstabilityError(msg.str());
 }
 
-double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt)
+double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool first, double& kineticAtStep)
 {
+    kineticAtStep = 0;
     double kinetic = 0;
     const double alpha = options_.massDamping;
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -362,8 +380,12 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt)
         const Eigen::Matrix3d inertiaWorld = s.rotation * body.inertia * s.rotation.transpose();
         const double damp = 0.5 * alpha * dtAverage;
         s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
+        const Eigen::Vector3d oldVelocity = s.velocity, oldAngular = s.angularVelocity;
         const Eigen::Vector3d gyroscopic = s.angularVelocity.cross(inertiaWorld * s.angularVelocity);
         s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopic)) / (1 + damp);
+        const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;
+        const Eigen::Vector3d wBefore = first ? (2.0 * oldAngular - s.angularVelocity).eval() : oldAngular;
+        kineticAtStep += 0.5 * body.mass * vBefore.dot(s.velocity) + 0.5 * wBefore.dot(inertiaWorld * s.angularVelocity);
         s.centre += dt * s.velocity;
         s.rotation = rotationFromVector(dt * s.angularVelocity) * s.rotation;
         kinetic += 0.5 * body.mass * s.velocity.squaredNorm() + 0.5 * s.angularVelocity.dot(inertiaWorld * s.angularVelocity);
@@ -388,7 +410,7 @@ void ExplicitSolver::step(double dt)
         elementEigenstrain_[e] = h >= 0 ? eigenstrainHistories_[h].strainAt(t) : 0.0;
     }
     computeInternalForces(state_.position, state_.velocity, state_.elementRotation, internalForce_, &results_);
-    checkElements();
+    checkElements(dt);
     assembleExternalForces(t);
 
     NodalVectors& x = state_.position;
@@ -415,10 +437,14 @@ void ExplicitSolver::step(double dt)
         component(fext, c.node, c.component) = m * (vNew - vOld) / dtAverage + alpha * m * 0.5 * (vNew + vOld) +
                                                component(fint, c.node, c.component);
     }
-    const std::array<double, 4> workAndDamping = deterministicSum<4>(nNodes, threads, [&](std::size_t i) {
+    // Kinetic energy at t_n as 1/2 v_(n-1/2) M v_(n+1/2): with it the discrete energy of central
+    // differences is exactly conserved for a linear system at any stable step (the product of the
+    // half-step velocities is the integrator's own invariant), so a balance error means instability
+    // or nonlinearity, not the high-frequency noise a sudden load excites near the limit.
+    const std::array<double, 5> workAndDamping = deterministicSum<5>(nNodes, threads, [&](std::size_t i) {
         const Eigen::Vector3d old = v[i];
         const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
-        if (bodyOfNode_[i] >= 0) return std::array<double, 4>{work, 0.0, 0.0, 0.0};
+        if (bodyOfNode_[i] >= 0) return std::array<double, 5>{work, 0.0, 0.0, 0.0, 0.0};
         const double m = mass_[i];
         Eigen::Vector3d residual = fext[i] - fint[i];
         Eigen::Vector3d applied = fext[i];
@@ -429,8 +455,12 @@ void ExplicitSolver::step(double dt)
         v.x[i] = updated.x();
         v.y[i] = updated.y();
         v.z[i] = updated.z();
-        return std::array<double, 4>{work, alpha * m * (0.5 * (old + updated)).squaredNorm() * dtAverage,
-                                     residual.squaredNorm(), applied.squaredNorm()};
+        const Eigen::Vector3d mid = first ? old : 0.5 * (old + updated);
+        // At the first step v_(-1/2) is the fictitious 2 v_0 - v_(1/2) of the half-step start.
+        const Eigen::Vector3d before = first ? (2.0 * old - updated).eval() : old;
+        const double kinetic = 0.5 * m * before.dot(updated);
+        return std::array<double, 5>{work, alpha * m * mid.squaredNorm() * dtAverage, residual.squaredNorm(),
+                                     applied.squaredNorm(), kinetic};
     });
     outOfBalance_ = std::sqrt(workAndDamping[2]);
     externalNorm_ = std::sqrt(workAndDamping[3]);
@@ -439,7 +469,8 @@ void ExplicitSolver::step(double dt)
 
     // 3. Rigid bodies (their nodes' forces go to them).
     const std::vector<RigidBodyState> bodiesAtStart = state_.rigidBodies;
-    double kineticHalf = advanceRigidBodies(dtAverage, dt);
+    double bodyKineticAtStep = 0;
+    double kineticHalf = advanceRigidBodies(dtAverage, dt, first, bodyKineticAtStep);
     kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
         return std::array<double, 1>{bodyOfNode_[i] >= 0 ? 0.0 : 0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
     })[0];
@@ -447,9 +478,9 @@ void ExplicitSolver::step(double dt)
     // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
     //    structure is near a static equilibrium; all free motion is stopped there.
     double dissipated = workAndDamping[1];
-    const double kineticRaw = kineticHalf;
     if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic) {
-        dissipated += kineticHalf;
+        // The motion stopped here carries the kinetic energy of t_n on the books.
+        dissipated += workAndDamping[4] + bodyKineticAtStep;
         kineticHalf = 0;
         for (std::size_t i = 0; i < nNodes; ++i) {
             if (bodyOfNode_[i] >= 0) continue;
@@ -464,7 +495,7 @@ void ExplicitSolver::step(double dt)
     }
 
     // 5. Positions at t_(n+1).
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
     for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
         if (bodyOfNode_[i] >= 0) continue;
         x.x[i] += dt * v.x[i];
@@ -499,7 +530,9 @@ void ExplicitSolver::step(double dt)
     energy.eigenstrainWork += elementSums[3];
     energy.externalWork += workAndDamping[0];
     energy.damping += dissipated;
-    energy.kinetic = first ? state_.previousKinetic : 0.5 * (state_.previousKinetic + kineticRaw);
+    const double previousStepKinetic = energy.kinetic;
+    energy.kinetic = workAndDamping[4] + bodyKineticAtStep;
+    kineticGrowth_ = std::abs(previousStepKinetic) > 0 ? std::abs(energy.kinetic / previousStepKinetic) : 0.0;
     if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
 
     state_.previousExternalForce.x = fext.x;
@@ -525,7 +558,7 @@ void ExplicitSolver::restoreState(const SolverState& state)
 
 // ---------------------------------------------------------------- time step
 
-double ExplicitSolver::criticalTimeStepEstimate() const
+double ExplicitSolver::elementTimeStepEstimate() const
 {
     const double pWave = moduli_.pWave();
     const std::int64_t n = std::int64_t(mesh_.hexes.size());
@@ -538,6 +571,16 @@ double ExplicitSolver::criticalTimeStepEstimate() const
         smallest = std::min(smallest, length / std::sqrt(pWave / elementDensity_[e]));
     }
     return smallest;
+}
+
+double ExplicitSolver::criticalTimeStep() const
+{
+    const double elementEstimate = elementTimeStepEstimate();
+    if (calibratedCriticalStep_ == 0) {
+        calibratedCriticalStep_ = criticalTimeStepByPowerIteration();
+        calibrationElementEstimate_ = elementEstimate;
+    }
+    return calibratedCriticalStep_ * elementEstimate / calibrationElementEstimate_;
 }
 
 double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const

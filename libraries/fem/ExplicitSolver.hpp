@@ -117,13 +117,19 @@ public:
     double addedMass() const { return addedMass_; }   // by mass scaling, kg
     double totalMass() const;
 
-    // Smallest element estimate L_e / c_d on the current configuration, L_e = V / A_max, with c_d
-    // the dilatational wave speed of the (mass-scaled) element; no safety factor.
-    double criticalTimeStepEstimate() const;
-    double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStepEstimate(); }
+    // Per-element estimate min_e L_e / c_d on the current configuration, L_e = V / A_max and c_d the
+    // dilatational wave speed of the (mass-scaled) element. Cheap, but not a bound: on a test beam
+    // the exact limit is 5% below it at nu = 0.3 and 17% below at nu = 0.49 (docs/validation-fem.md).
+    double elementTimeStepEstimate() const;
     // The exact limit 2/omega_max of the linearised system at the current configuration, by power
-    // iteration on M^-1 K (each iteration two force evaluations): for checking the estimate.
-    double criticalTimeStepByPowerIteration(int iterations = 200) const;
+    // iteration on M^-1 K (each iteration two force evaluations; converges from above, within 1%
+    // in 30 iterations on the test meshes).
+    double criticalTimeStepByPowerIteration(int iterations = 50) const;
+    // The estimated critical step: the power-iteration limit, computed once (at the first call after
+    // the boundary conditions are set), scaled by how the per-element estimate has changed since,
+    // so that it follows the deformation at the cost of one element sweep.
+    double criticalTimeStep() const;
+    double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStep(); }
 
     SolverState saveState() const { return state_; }
     void restoreState(const SolverState& state);
@@ -164,8 +170,9 @@ private:
     void elementLoop(const MaterialModel& material, const NodalVectors& x, const NodalVectors& v,
                      std::vector<Eigen::Quaterniond>& rotation, NodalVectors& force, ElementResults* results) const;
     void assembleExternalForces(double time);
-    double advanceRigidBodies(double dtAverage, double dt);   // returns kinetic energy at the half step
-    void checkElements() const;
+    // Returns the kinetic energy at the half step; kineticAtStep gets it at t_n.
+    double advanceRigidBodies(double dtAverage, double dt, bool first, double& kineticAtStep);
+    void checkElements(double dt) const;
     void checkEnergy(double dt) const;
     int threadCount() const;
 
@@ -195,7 +202,10 @@ private:
     NodalVectors internalForce_, couplingForce_, externalForce_;
     ElementResults results_;
     double energyFloor_ = 0;
-    double outOfBalance_ = 0, externalNorm_ = 0;
+    double outOfBalance_ = 0, externalNorm_ = 0, kineticGrowth_ = 0;
+    // Cache of the power-iteration limit and the element estimate it was computed with; reset
+    // when boundary conditions change.
+    mutable double calibratedCriticalStep_ = 0, calibrationElementEstimate_ = 0;
 };
 
 } // namespace softgrain::fem

@@ -15,7 +15,7 @@ std::array<double, K> deterministicSum(std::size_t n, int threads, Function&& f)
 {
     const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
     std::vector<std::array<double, K>> partial(blocks);
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (blocks > 1)
     for (std::size_t b = 0; b < blocks; ++b) {
         std::array<double, K> sum{};
         const std::size_t end = std::min(n, (b + 1) * kReductionBlock);

@@ -1,0 +1,88 @@
+// Stability of central differences at the estimated critical step criticalTimeStep() (power
+// iteration on the linearised system, then scaled by the per-element estimate).
+// Reference: the amplification of central differences, which exceeds 1 for omega dt > 2.
+// Checks: a step 20% above the estimate stops with an InstabilityError naming the cause;
+// 10% below runs 40000 steps with the energy balance inside the 5% default tolerance.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "TestSupport.hpp"
+
+namespace softgrain::fem {
+namespace {
+
+const std::array<int, 3> kCells{8, 3, 2};
+
+ExplicitSolver makeSuddenlyLoadedBeam(Formulation formulation, double poisson)
+{
+    static const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, kCells);
+    SolverOptions options;
+    options.formulation = formulation;
+    options.density = 1000;
+    ExplicitSolver solver(beam, NeoHookean::fromYoungAndPoisson(1e6, poisson), options);
+    solver.fixNodes(beam.nodesOf("xmin"));
+    // A sudden tip load excites every mode, the highest ones included.
+    solver.addSurfaceTraction("xmax", {0, -2e3, 1e3});
+    return solver;
+}
+
+class StabilityLimit : public ::testing::TestWithParam<std::tuple<Formulation, double>> {};
+
+TEST_P(StabilityLimit, TwentyPercentAboveStopsTenPercentBelowRuns)
+{
+    const auto [formulation, poisson] = GetParam();
+    {
+        ExplicitSolver solver = makeSuddenlyLoadedBeam(formulation, poisson);
+        const double dt = 1.2 * solver.criticalTimeStep();
+        bool stopped = false;
+        try {
+            for (int n = 0; n < 5000; ++n) solver.step(dt);
+        } catch (const InstabilityError& error) {
+            stopped = true;
+            EXPECT_NE(std::string(error.what()).find("stability limit"), std::string::npos) << error.what();
+        }
+        EXPECT_TRUE(stopped) << "a step 20% above the critical estimate ran 5000 steps without being stopped";
+    }
+    {
+        ExplicitSolver solver = makeSuddenlyLoadedBeam(formulation, poisson);
+        const double dt = 0.9 * solver.criticalTimeStep();
+        double worstBalance = 0;
+        for (int n = 0; n < 40000; ++n) {
+            ASSERT_NO_THROW(solver.step(dt)) << "at step " << n;
+            worstBalance = std::max(worstBalance, solver.energy().relativeBalanceError());
+        }
+        EXPECT_LT(worstBalance, 0.05);
+        RecordProperty("worstRelativeBalanceError", std::to_string(worstBalance));
+        std::cout << "worst relative balance error " << worstBalance << "\n";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formulations, StabilityLimit,
+                         ::testing::Combine(::testing::Values(Formulation::onePointHourglass, Formulation::fBar),
+                                            ::testing::Values(0.3, 0.49)));
+
+// The per-element estimate is reported against the exact limit (documented, not a pass/fail
+// claim beyond its sign): it is not a bound, which is why criticalTimeStep() calibrates it.
+TEST(Stability, ElementEstimateAgainstExactLimit)
+{
+    ExplicitSolver solver = makeSuddenlyLoadedBeam(Formulation::onePointHourglass, 0.3);
+    const double ratio = solver.elementTimeStepEstimate() / solver.criticalTimeStepByPowerIteration(300);
+    RecordProperty("elementEstimateOverExact", std::to_string(ratio));
+    EXPECT_GT(ratio, 0.8);
+    EXPECT_LT(ratio, 1.3);
+}
+
+TEST(Stability, InvertedElementIsReported)
+{
+    const mesh::HexMesh cube = mesh::boxMesh({0, 0, 0}, {0.01, 0.01, 0.01}, {1, 1, 1});
+    SolverOptions options;
+    ExplicitSolver solver(cube, NeoHookean::fromShearAndPoisson(1e5, 0.3), options);
+    SolverState state = solver.saveState();
+    state.position.z[4] = state.position.z[5] = state.position.z[6] = state.position.z[7] = -0.01;   // top below bottom
+    solver.restoreState(state);
+    EXPECT_THROW(solver.step(1e-7), InvertedElementError);
+}
+
+} // namespace
+} // namespace softgrain::fem

@@ -64,7 +64,6 @@ void DemSimulation::computeForces()
 {
     updateContactSearch();
     ParticleData& p = particles_;
-    p.clearForcesAndTorques();
     const std::size_t n = p.size();
     const double dt = settings_.timeStep;
     const auto rowStart = neighbours_.rowStart();
@@ -74,6 +73,7 @@ void DemSimulation::computeForces()
     auto& elasticity = elasticity_;
     const bool deterministic = settings_.accumulation == ForceAccumulation::deterministic;
     if (deterministic) {
+        pairTouching_.resize(partner.size());
         pairForce_.resize(partner.size());
         pairTorqueFirst_.resize(partner.size());
         pairTorqueSecond_.resize(partner.size());
@@ -89,7 +89,7 @@ void DemSimulation::computeForces()
             const double reach = p.radius[i] + p.radius[j];
             const double distance2 = dx * dx + dy * dy + dz * dz;
             if (distance2 >= reach * reach) {
-                shear = {};
+                shear = {}; // the spring of a broken contact is gone
                 return false;
             }
             const double distance = std::sqrt(distance2);
@@ -141,7 +141,8 @@ void DemSimulation::computeForces()
                 Vec3& shear = planeShear_[w][i];
                 const double gap = plane.signedDistance(centre);
                 if (gap >= radius) {
-                    shear = {};
+                    if (shear.x != 0.0 || shear.y != 0.0 || shear.z != 0.0) // write only when needed
+                        shear = {};
                     continue;
                 }
                 respond(plane.normal, radius - gap, plane.velocity, plane.material, shear);
@@ -158,12 +159,8 @@ void DemSimulation::computeForces()
 #pragma omp parallel for schedule(static) if (threaded)
             for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k)
-                    if (!pairContact(i, static_cast<std::size_t>(partner[k]), history[k], pairForce_[k],
-                                     pairTorqueFirst_[k], pairTorqueSecond_[k])) {
-                        pairForce_[k] = {};
-                        pairTorqueFirst_[k] = {};
-                        pairTorqueSecond_[k] = {};
-                    }
+                    pairTouching_[k] = pairContact(i, static_cast<std::size_t>(partner[k]), history[k], pairForce_[k],
+                                                   pairTorqueFirst_[k], pairTorqueSecond_[k]);
             const auto transposedStart = neighbours_.transposedStart();
             const auto transposedPair = neighbours_.transposedPair();
 #pragma omp parallel if (threaded)
@@ -172,14 +169,17 @@ void DemSimulation::computeForces()
 #pragma omp for schedule(static)
                 for (std::size_t i = 0; i < n; ++i) {
                     Vec3 force, torque;
-                    for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-                        force += pairForce_[k];
-                        torque += pairTorqueFirst_[k];
-                    }
+                    for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k)
+                        if (pairTouching_[k]) {
+                            force += pairForce_[k];
+                            torque += pairTorqueFirst_[k];
+                        }
                     for (std::size_t t = transposedStart[i]; t < transposedStart[i + 1]; ++t) {
                         const std::size_t k = transposedPair[t];
-                        force -= pairForce_[k];
-                        torque += pairTorqueSecond_[k];
+                        if (pairTouching_[k]) {
+                            force -= pairForce_[k];
+                            torque += pairTorqueSecond_[k];
+                        }
                     }
                     wallContacts(i, force, torque, scratch);
                     p.fx[i] = force.x; p.fy[i] = force.y; p.fz[i] = force.z;
@@ -187,6 +187,7 @@ void DemSimulation::computeForces()
                 }
             }
         } else {
+            p.clearForcesAndTorques();
             for (std::size_t i = 0; i < n; ++i) {
                 Vec3 forceI, torqueI;
                 for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {

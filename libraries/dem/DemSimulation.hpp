@@ -23,6 +23,7 @@
 #include "dem/Vec3.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -94,6 +95,7 @@ private:
     std::vector<MeshWall> meshes_;
     std::optional<RadiusGrowth> growth_;
     // Per-pair results of the deterministic mode.
+    std::vector<std::uint8_t> pairTouching_;
     std::vector<Vec3> pairForce_, pairTorqueFirst_, pairTorqueSecond_;
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;

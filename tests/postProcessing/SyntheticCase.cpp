@@ -10,7 +10,7 @@
 #include "io/StateFiles.hpp"
 #include "mesh/MshReader.hpp"
 
-namespace softgrain::postProcessing::testing {
+namespace softgrain::postProcessing::synthetic {
 
 std::filesystem::path makeMeshedCase(const std::string& name, const std::string& dictText)
 {
@@ -53,4 +53,4 @@ std::function<Eigen::Vector3d(const Eigen::Vector3d&)> rigidMotion(double angleD
     return [=](const Eigen::Vector3d& p) -> Eigen::Vector3d { return rotation * (p - pivot) + pivot + translation; };
 }
 
-} // namespace softgrain::postProcessing::testing
+} // namespace softgrain::postProcessing::synthetic

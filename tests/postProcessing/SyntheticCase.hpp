@@ -9,7 +9,7 @@
 
 #include "mesh/HexMesh.hpp"
 
-namespace softgrain::postProcessing::testing {
+namespace softgrain::postProcessing::synthetic {
 
 // A fresh case under the temporary directory with system/gripperMeshDict = dictText, meshed by
 // gripperMesh. Throws std::runtime_error when gripperMesh fails.
@@ -32,4 +32,4 @@ RunResult runApplication(const std::string& executable, const std::filesystem::p
 std::function<Eigen::Vector3d(const Eigen::Vector3d&)> rigidMotion(double angleDegrees, const Eigen::Vector3d& pivot,
                                                                     const Eigen::Vector3d& translation);
 
-} // namespace softgrain::postProcessing::testing
+} // namespace softgrain::postProcessing::synthetic

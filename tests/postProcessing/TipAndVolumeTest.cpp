@@ -19,7 +19,7 @@
 
 using namespace softgrain;
 using namespace softgrain::postProcessing;
-using namespace softgrain::postProcessing::testing;
+using namespace softgrain::postProcessing::synthetic;
 
 namespace {
 

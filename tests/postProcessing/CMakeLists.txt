@@ -7,5 +7,10 @@ target_compile_definitions(postProcessingTests PRIVATE
   TIP_DISPLACEMENT_EXE="$<TARGET_FILE:tipDisplacement>"
   CHAMBER_VOLUME_EXE="$<TARGET_FILE:chamberVolume>"
   BENDER_THEORY_EXE="$<TARGET_FILE:benderTheory>")
-add_dependencies(postProcessingTests gripperMesh tipDisplacement chamberVolume benderTheory)
+add_dependencies(postProcessingTests gripperMesh tipDisplacement chamberVolume benderTheory caseToVTK)
 gtest_discover_tests(postProcessingTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
+
+# caseToVTK's files read back with VTK's own XML readers (Debian's python3 with python3-vtk9).
+add_test(NAME postProcessing.caseToVTKReadBack
+         COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_read_back.py $<TARGET_FILE:gripperMesh> $<TARGET_FILE:caseToVTK>
+                 ${CMAKE_CURRENT_BINARY_DIR}/caseToVTKReadBack)

@@ -1,0 +1,206 @@
+// demFemSolver: the coupled DEM-FEM solver for a particle-filled soft finger.
+//
+// Description
+//     Reads constant/membrane.msh (gripperMesh), the particles of the start time directory
+//     (packParticles writes 0/), constant/{materialProperties, contactProperties,
+//     actuationProperties} and system/controlDict, and actuates the finger: shrinkage (membrane
+//     eigenstrain), expansion (growing particles), pneumatic or vacuum (chamber pressure). Writes
+//     a complete time directory every writeInterval; restarts from the latest one with
+//     `startFrom latestTime;` or -latestTime. Stops with a clear message, keeping the last good
+//     time directory, on NaN, energy growth, an inverted element, excessive overlap or particles
+//     escaping the membrane. SIGINT/SIGTERM write the current state and stop cleanly.
+//
+// Usage
+//     demFemSolver [-case DIR] [-latestTime]
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "core/Application.hpp"
+#include "core/CaseLock.hpp"
+#include "core/Dictionary.hpp"
+#include "coupling/CaseSettings.hpp"
+#include "coupling/CoupledSolver.hpp"
+#include "coupling/FemStateFile.hpp"
+#include "io/StateFiles.hpp"
+#include "mesh/MshReader.hpp"
+
+using namespace softgrain;
+
+namespace {
+
+// The one piece of process-wide state: a signal handler can only talk through a flag.
+std::atomic<int> stopSignal{0};
+extern "C" void requestStop(int signal) { stopSignal.store(signal); }
+
+void writeTimeDirectory(const core::Case& theCase, const coupling::CoupledSolver& solver)
+{
+    const std::string name = core::Case::timeName(solver.time());
+    theCase.writeTime(name, [&](const std::filesystem::path& dir) {
+        // Particles with their physical masses (density scaling undone) so that the file
+        // describes the material, not the numerical trick.
+        dem::ParticleData particles = solver.dem().particles();
+        const double scaling = solver.particleDensityScaling();
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            particles.mass[i] /= scaling;
+            particles.inertia[i] /= scaling;
+        }
+        io::writeParticles(dir / "particles", particles);
+        const auto& fem = solver.fem();
+        io::MembraneState membrane;
+        membrane.position.x = fem.positions().x; membrane.position.y = fem.positions().y; membrane.position.z = fem.positions().z;
+        membrane.velocity.x = fem.velocities().x; membrane.velocity.y = fem.velocities().y; membrane.velocity.z = fem.velocities().z;
+        io::writeMembrane(dir / "membrane", membrane);
+        coupling::writeFemState(dir / "fem.state", fem.saveState());
+
+        core::Dictionary state;
+        char value[128];
+        const auto put = [&](const char* key, double v) { std::snprintf(value, sizeof value, "%.17g", v); state.set(key, value); };
+        put("time", solver.time());
+        put("cycle", static_cast<double>(solver.cycles()));
+        put("demTimeStep", solver.timeSteps().dem);
+        put("femTimeStep", solver.timeSteps().fem);
+        put("particleDensityScaling", scaling);
+        const auto& board = fem.rigidBody(solver.endBoard());
+        std::snprintf(value, sizeof value, "(%.17g %.17g %.17g)", board.centre.x(), board.centre.y(), board.centre.z());
+        state.set("endBoardCentre", value);
+        const Eigen::AngleAxisd rotation(board.rotation);
+        const Eigen::Vector3d axis = rotation.axis() * rotation.angle();
+        std::snprintf(value, sizeof value, "(%.17g %.17g %.17g)", axis.x(), axis.y(), axis.z());
+        state.set("endBoardRotationVector", value);
+        state.writeFile(dir / "solverState", "solverState");
+    });
+}
+
+std::string duration(double seconds)
+{
+    char text[32];
+    if (seconds < 120) std::snprintf(text, sizeof text, "%.0f s", seconds);
+    else if (seconds < 7200) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+    else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+    return text;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    const core::AppInfo info{"demFemSolver", "Coupled DEM-FEM solver: actuates a particle-filled membrane finger.",
+                             {{"latestTime", "", "start from the latest time directory (overrides controlDict startFrom)"}}, false};
+    return core::runApplication(argc, argv, info, [](const core::ArgList& args) {
+        const core::Case theCase(args.casePath());
+        const core::CaseLock lock(theCase.root(), "demFemSolver");
+
+        // 1. Settings, mesh, start time.
+        const auto settings = coupling::readCaseSettings(theCase);
+        const auto control = core::Dictionary::readFile(theCase.system("controlDict"));
+        static const std::vector<std::string> startChoices{"startTime", "latestTime"};
+        std::string startFrom = control.getChoiceOrDefault("startFrom", startChoices, "startTime");
+        if (args.found("latestTime")) startFrom = "latestTime";
+        core::TimeDirectory start{0.0, "0"};
+        if (startFrom == "latestTime") {
+            const auto latest = theCase.latestTime();
+            if (!latest) throw core::InputError({theCase.root().string(), 0}, "startFrom", "no time directory to start from: run packParticles first");
+            start = *latest;
+        } else {
+            start = theCase.findTime(control.found("startTime") ? core::Case::timeName(control.get<double>("startTime")) : "0");
+        }
+        const auto mshFile = theCase.constant("membrane.msh");
+        const auto mesh = mesh::readMsh(mshFile);
+        mesh::requireFaceGroups(mesh, mshFile, {"fixed", "tip", "chamber1"});
+        std::printf("Mesh: %zu nodes, %zu hexahedra\n", mesh.nodes.size(), mesh.hexes.size());
+
+        // 2. Particles and, on a restart, the membrane state.
+        auto particles = io::readParticles(theCase.time(start.name) / "particles", settings.particleMaterials.size());
+        std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
+        coupling::CoupledSolver solver(settings, mesh, std::move(particles));
+        if (start.value > 0) {
+            solver.fem().restoreState(coupling::readFemState(theCase.time(start.name) / "fem.state"));
+            std::printf("Restarted the membrane from %s/fem.state (cycle %lld)\n", start.name.c_str(), static_cast<long long>(solver.cycles()));
+        }
+
+        // 3. The quasi-static knobs, stated.
+        const auto& q = settings.control.quasiStatic;
+        const auto& steps = solver.timeSteps();
+        std::printf("\nTime steps: DEM %.4g s (%.3g of Rayleigh %.4g s), FEM %.4g s (critical %.4g s), %d DEM sub-steps per FEM step\n",
+                    steps.dem, steps.dem / steps.rayleigh, steps.rayleigh, steps.fem, steps.femCritical, steps.subCycles);
+        std::printf("Quasi-static acceleration: actuation in %g s (the paper: 10 s), membrane mass x%g (added %.3g kg), particle density x%g, "
+                    "particle stiffness x%g, membrane damping %g 1/s, particle damping %g 1/s\n",
+                    settings.actuation.actuationTime, q.membraneMassScaling, solver.fem().addedMass(), q.particleDensityScaling,
+                    q.particleStiffnessScaling, q.membraneDamping, q.particleDamping);
+        const double endTime = settings.control.endTime;
+        const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));
+        std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n\n", endTime, totalCycles,
+                    totalCycles * steps.subCycles);
+
+        std::signal(SIGINT, requestStop);
+        std::signal(SIGTERM, requestStop);
+
+        // 4. The time loop.
+        const auto wallStart = std::chrono::steady_clock::now();
+        auto lastProgress = wallStart;
+        const double interval = settings.control.writeInterval;
+        double nextWrite = start.value + interval;
+        const double startTime = solver.time();
+        if (start.value == 0 && !std::filesystem::exists(theCase.time("0") / "membrane")) {
+            // Complete 0/ so that every time directory, the first included, holds the full state.
+            theCase.writeTime("0", [&](const std::filesystem::path& dir) {
+                for (const auto& f : std::filesystem::directory_iterator(theCase.time("0"))) std::filesystem::copy(f.path(), dir / f.path().filename());
+                io::MembraneState membrane{mesh.nodes, mesh::NodeCoordinates{}};
+                membrane.velocity.x.assign(mesh.nodes.size(), 0.0); membrane.velocity.y = membrane.velocity.x; membrane.velocity.z = membrane.velocity.x;
+                io::writeMembrane(dir / "membrane", membrane);
+            });
+        }
+        try {
+            while (solver.time() < endTime - 0.5 * steps.fem) {
+                solver.advanceCycle();
+                const auto now = std::chrono::steady_clock::now();
+                const bool writeNow = solver.time() >= nextWrite - 0.5 * steps.fem;
+                const bool progressNow = std::chrono::duration<double>(now - lastProgress).count() >= settings.control.progressInterval;
+                if (writeNow || progressNow || solver.cycles() % 200 == 0) {
+                    const auto d = solver.diagnostics();
+                    solver.checkHealth(d);
+                    if (writeNow || progressNow) {
+                        const double elapsed = std::chrono::duration<double>(now - wallStart).count();
+                        const double done = (solver.time() - startTime) / (endTime - startTime);
+                        // The escape count costs a sweep over every cavity face: at writes only.
+                        const std::size_t outside = writeNow ? solver.particlesOutside() : 0;
+                        std::printf("t = %.5g s  cycle %lld  %5.1f%%  left %s  E_kin/E_int %.3g  E_kin dem %.3g J fem %.3g J  E_int fem %.3g J  contact %.3g J  "
+                                    "FEM balance %.2g  overlap %.3g r%s\n",
+                                    solver.time(), static_cast<long long>(solver.cycles()), 100 * done, duration(elapsed / std::max(done, 1e-9) * (1 - done)).c_str(),
+                                    d.kineticToInternal(), d.demKinetic, d.femKinetic, d.femInternal, d.contactElastic, d.femBalanceError,
+                                    d.largestOverlapFraction, writeNow ? ("  outside " + std::to_string(outside)).c_str() : "");
+                        std::fflush(stdout);
+                        if (outside > 0)
+                            throw coupling::SimulationFailure(std::to_string(outside) + " particles have escaped through the membrane by t = "
+                                                              + std::to_string(solver.time()) + " s: the contact is too soft or the steps too long for the speeds reached");
+                        lastProgress = now;
+                    }
+                }
+                if (writeNow) {
+                    writeTimeDirectory(theCase, solver);
+                    std::printf("Wrote time directory %s\n", core::Case::timeName(solver.time()).c_str());
+                    nextWrite += interval;
+                }
+                if (stopSignal.load()) {
+                    writeTimeDirectory(theCase, solver);
+                    std::printf("\nStopped by signal %d at t = %g s; wrote time directory %s. Restart with -latestTime.\n", stopSignal.load(), solver.time(),
+                                core::Case::timeName(solver.time()).c_str());
+                    return 0;
+                }
+            }
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "\n--> demFemSolver: SIMULATION FAILED at t = %.6g s (cycle %lld)\n    %s\n    The last good time directory is %s.\n\n",
+                         solver.time(), static_cast<long long>(solver.cycles()), e.what(),
+                         theCase.latestTime() ? theCase.latestTime()->name.c_str() : "none");
+            return 3;
+        }
+        if (solver.time() + 0.5 * steps.fem < nextWrite) writeTimeDirectory(theCase, solver);
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        std::printf("\nEnd: t = %g s after %lld FEM and %lld DEM steps in %s wall time\n", solver.time(), static_cast<long long>(solver.cycles()),
+                    static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());
+        return 0;
+    });
+}

@@ -1,0 +1,5 @@
+file(GLOB coupling_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softgrain_coupling ${coupling_sources})
+add_library(softgrain::coupling ALIAS softgrain_coupling)
+target_include_directories(softgrain_coupling PUBLIC ${CMAKE_SOURCE_DIR}/libraries)
+target_link_libraries(softgrain_coupling PUBLIC softgrain::core softgrain::mesh softgrain::io softgrain::dem softgrain::fem OpenMP::OpenMP_CXX)

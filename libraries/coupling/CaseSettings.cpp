@@ -1,0 +1,233 @@
+#include "coupling/CaseSettings.hpp"
+
+#include <iostream>
+#include <map>
+
+#include "core/Dictionary.hpp"
+#include "core/ModelTable.hpp"
+#include "fem/Eigenstrain.hpp"
+
+namespace softgrain::coupling {
+namespace {
+
+using core::Dictionary;
+
+std::vector<std::string> namesOf(auto&& entries)
+{
+    std::vector<std::string> names;
+    for (const auto& e : entries) names.emplace_back(e.name);
+    return names;
+}
+
+ControlSettings readControl(const Dictionary& d)
+{
+    ControlSettings c;
+    c.endTime = d.getPositive("endTime");
+    c.writeInterval = d.getPositive("writeInterval");
+    c.progressInterval = d.getPositiveOrDefault("progressInterval", c.progressInterval);
+    c.deterministic = d.getOrDefault<bool>("deterministic", c.deterministic);
+    if (d.found("gravity")) {
+        const Eigen::Vector3d g = d.get<Eigen::Vector3d>("gravity");
+        c.gravity = {g.x(), g.y(), g.z()};
+    }
+    if (d.found("timeStep")) {
+        const Dictionary& t = d.subDict("timeStep");
+        static const std::vector<std::string> modes{"automatic", "fixed"};
+        c.timeStep.automatic = t.getChoiceOrDefault("mode", modes, "automatic") == "automatic";
+        c.timeStep.subCycles = t.getOrDefault<int>("subCycles", c.timeStep.subCycles);
+        if (c.timeStep.subCycles < 1) throw t.error("subCycles", "expected an integer >= 1 (1 = synchronous DEM and FEM steps)");
+        if (c.timeStep.automatic) {
+            c.timeStep.demSafetyFactor = t.found("demSafetyFactor") ? t.getInRange("demSafetyFactor", 0, 1, true) : c.timeStep.demSafetyFactor;
+            c.timeStep.femSafetyFactor = t.found("femSafetyFactor") ? t.getInRange("femSafetyFactor", 0, 1, true) : c.timeStep.femSafetyFactor;
+        } else {
+            c.timeStep.fixedDemStep = t.getPositive("demTimeStep");
+        }
+    }
+    if (d.found("quasiStatic")) {
+        const Dictionary& q = d.subDict("quasiStatic");
+        auto& s = c.quasiStatic;
+        s.membraneMassScaling = q.getPositiveOrDefault("membraneMassScaling", 1.0);
+        s.particleDensityScaling = q.getPositiveOrDefault("particleDensityScaling", 1.0);
+        s.particleStiffnessScaling = q.getPositiveOrDefault("particleStiffnessScaling", 1.0);
+        s.membraneDamping = q.getOrDefault<double>("membraneDamping", 0.0);
+        s.particleDamping = q.getOrDefault<double>("particleDamping", 0.0);
+        if (s.membraneMassScaling < 1) throw q.error("membraneMassScaling", "expected a factor >= 1 (mass is only ever added)");
+        if (s.membraneDamping < 0) throw q.error("membraneDamping", "expected a rate >= 0 (1/s)");
+        if (s.particleDamping < 0) throw q.error("particleDamping", "expected a rate >= 0 (1/s)");
+    }
+    if (d.found("failure")) {
+        const Dictionary& f = d.subDict("failure");
+        c.limits.maxOverlapFraction = f.found("maxOverlapFraction") ? f.getInRange("maxOverlapFraction", 0, 1, true) : c.limits.maxOverlapFraction;
+        c.limits.energyGrowthFactor = f.getPositiveOrDefault("energyGrowthFactor", c.limits.energyGrowthFactor);
+    }
+    if (c.writeInterval > c.endTime) throw d.error("writeInterval", "is longer than endTime: nothing would be written");
+    return c;
+}
+
+MembraneSettings readMembrane(const Dictionary& d)
+{
+    MembraneSettings m;
+    m.density = d.getPositive("density");
+    static const std::vector<std::string> models{"neoHookean", "stVenantKirchhoff"};
+    m.materialModel = d.getChoice("model", models);
+    for (const auto& other : models)
+        if (other != m.materialModel) d.allowUnread(other);
+    const Dictionary& coeffs = d.subDict(m.materialModel);
+    const double nu = coeffs.getInRange("poissonRatio", -1.0, 0.5, true, true);
+    std::cout << "Selecting membrane material " << m.materialModel << '\n';
+    if (m.materialModel == "neoHookean") {
+        const double mu = coeffs.getPositive("shearModulus");
+        m.material = fem::NeoHookean::fromShearAndPoisson(mu, nu);
+    } else {
+        m.material = fem::StVenantKirchhoff::fromYoungAndPoisson(coeffs.getPositive("youngsModulus"), nu);
+    }
+    const auto moduli = fem::smallStrainModuli(m.material);
+    const auto formulations = namesOf(fem::kFormulations);
+    const std::string formulation = d.getChoiceOrDefault("formulation", formulations, "onePointHourglass");
+    std::cout << "Selecting element formulation " << formulation << '\n';
+    m.formulation = fem::formulationByName(formulation);
+    if (d.found("hourglass")) {
+        const Dictionary& h = d.subDict("hourglass");
+        static const std::vector<std::string> types{"stiffness", "viscous"};
+        m.hourglass.type = fem::hourglassTypeByName(h.getChoiceOrDefault("type", types, "stiffness"));
+        m.hourglass.coefficient = h.getOrDefault<double>("coefficient", 1.0);
+        if (m.hourglass.coefficient < 0) throw h.error("coefficient", "expected a coefficient >= 0 (0 switches hourglass control off)");
+    }
+    // The membrane as a DEM wall: by default its own small-strain modulus (the paper's Hertz
+    // contact with the surface as a sphere of infinite radius).
+    m.contactYoungsModulus = moduli.young;
+    m.contactPoissonRatio = moduli.poisson;
+    if (d.found("contact")) {
+        const Dictionary& c = d.subDict("contact");
+        m.contactYoungsModulus = c.getPositiveOrDefault("youngsModulus", m.contactYoungsModulus);
+        if (c.found("poissonRatio")) m.contactPoissonRatio = c.getInRange("poissonRatio", -1.0, 0.5, true, true);
+    }
+    return m;
+}
+
+dem::MaterialTable readParticleMaterials(const Dictionary& d)
+{
+    dem::MaterialTable table;
+    for (const auto& name : d.keywords()) {
+        if (!d.isDict(name)) throw d.error(name, "expected a particle material sub-dictionary { density ...; youngsModulus ...; poissonRatio ...; }");
+        const Dictionary& m = d.subDict(name);
+        table.push_back({name, m.getPositive("density"), m.getPositive("youngsModulus"), m.getInRange("poissonRatio", -1.0, 0.5, true, true)});
+    }
+    if (table.empty()) throw d.error("", "expected at least one particle material");
+    return table;
+}
+
+// Coefficients each sub-model reads, from the sub-dictionary named after it.
+const std::map<std::string, std::vector<std::string>> modelCoefficients = {
+    {"restitution", {"restitution"}},
+    {"viscousReducedMass", {"normalDampingRate", "tangentialDampingRate"}},
+    {"mindlin", {"friction"}},
+    {"constantTorque", {"rollingFriction"}},
+};
+
+void readContact(const Dictionary& d, CaseSettings& s)
+{
+    dem::ModelCoefficients coefficients;
+    const auto slot = [&](const char* keyword, const char* role, const std::vector<std::string>& names, const std::string& fallback) {
+        const std::string name = d.getChoiceOrDefault(keyword, names, fallback);
+        std::cout << "Selecting " << role << ' ' << name << '\n';
+        for (const auto& other : names)
+            if (other != name) d.allowUnread(other);
+        const auto known = modelCoefficients.find(name);
+        if (known != modelCoefficients.end()) {
+            const Dictionary& sub = d.subDict(name);
+            for (const auto& key : known->second) {
+                const double v = sub.get<double>(key);
+                if (key == "restitution" && !(v > 0 && v <= 1)) throw sub.error(key, "expected a coefficient of restitution in (0, 1]");
+                if (v < 0) throw sub.error(key, "expected a value >= 0");
+                coefficients.set(key, v);
+            }
+        }
+        return name;
+    };
+    s.contactSelection.normal = slot("normalModel", "normal contact model", namesOf(dem::normalModels()), "hertz");
+    s.contactSelection.damping = slot("dampingModel", "contact damping model", namesOf(dem::dampingModels()), "restitution");
+    s.contactSelection.tangential = slot("tangentialModel", "tangential contact model", namesOf(dem::tangentialModels()), "mindlin");
+    s.contactSelection.rolling = slot("rollingModel", "rolling resistance model", namesOf(dem::rollingModels()), "none");
+    s.contact = dem::makeContactModel(s.contactSelection, coefficients);
+}
+
+ActuationSettings readActuation(const Dictionary& d)
+{
+    ActuationSettings a;
+    static const std::vector<std::string> modes{"shrinkage", "expansion", "pneumatic", "vacuum"};
+    a.modeName = d.getChoice("actuation", modes);
+    for (const auto& other : modes)
+        if (other != a.modeName) d.allowUnread(other);
+    std::cout << "Selecting actuation " << a.modeName << '\n';
+    a.mode = a.modeName == "shrinkage" ? ActuationMode::shrinkage
+           : a.modeName == "expansion" ? ActuationMode::expansion
+           : a.modeName == "pneumatic" ? ActuationMode::pneumatic
+                                       : ActuationMode::vacuum;
+    a.actuationTime = d.getPositive("actuationTime");
+    const Dictionary& m = d.subDict(a.modeName);
+    const auto laws = namesOf(fem::rampLaws());
+    a.law = m.getChoiceOrDefault("law", laws, "linear");
+    if (a.mode == ActuationMode::shrinkage || a.mode == ActuationMode::expansion) {
+        // The paper's law eps = coefficient (T1 - T0) tau, tau = t / actuationTime in [0, 1].
+        const char* coefficientName = a.mode == ActuationMode::shrinkage ? "gamma" : "alpha";
+        a.gamma = m.get<double>(coefficientName);
+        const double t0 = m.getPositive("T0"), t1 = m.getPositive("T1");
+        a.temperatureRise = t1 - t0;
+        a.finalStrain = a.gamma * a.temperatureRise;
+        if (a.finalStrain <= -1.0) throw m.error(coefficientName, "gives a final strain of " + std::to_string(a.finalStrain) + " <= -1: the material would vanish");
+        if (a.mode == ActuationMode::shrinkage && a.finalStrain >= 0) throw m.error(coefficientName, "shrinkage needs gamma (T1 - T0) < 0");
+        if (a.mode == ActuationMode::expansion && a.finalStrain <= 0) throw m.error(coefficientName, "expansion needs alpha (T1 - T0) > 0");
+    } else {
+        a.pressure = m.get<double>("pressure");
+        if (a.mode == ActuationMode::pneumatic && a.pressure <= 0) throw m.error("pressure", "a pneumatic actuator needs a positive (inflating) pressure, Pa");
+        if (a.mode == ActuationMode::vacuum && a.pressure >= 0) throw m.error("pressure", "a vacuum actuator needs a negative (under-)pressure, Pa");
+    }
+    if (a.mode != ActuationMode::shrinkage) {
+        a.chamber = m.get<int>("chamber");
+        if (a.chamber != 1 && a.chamber != 2) throw m.error("chamber", "expected 1 or 2");
+    }
+    return a;
+}
+
+} // namespace
+
+std::string toString(ActuationMode mode)
+{
+    switch (mode) {
+    case ActuationMode::shrinkage: return "shrinkage";
+    case ActuationMode::expansion: return "expansion";
+    case ActuationMode::pneumatic: return "pneumatic";
+    case ActuationMode::vacuum: return "vacuum";
+    }
+    return "?";
+}
+
+CaseSettings readCaseSettings(const core::Case& theCase)
+{
+    CaseSettings s;
+    const auto control = Dictionary::readFile(theCase.system("controlDict"));
+    s.control = readControl(control);
+    control.allowUnread("startFrom");
+    control.allowUnread("startTime");
+    control.checkAllRead();
+
+    const auto materials = Dictionary::readFile(theCase.constant("materialProperties"));
+    s.membrane = readMembrane(materials.subDict("membrane"));
+    const Dictionary& board = materials.subDict("endBoard");
+    s.endBoard.density = board.getPositive("density");
+    s.endBoard.thickness = board.getPositive("thickness");
+    s.particleMaterials = readParticleMaterials(materials.subDict("particles"));
+    materials.checkAllRead();
+
+    const auto contact = Dictionary::readFile(theCase.constant("contactProperties"));
+    readContact(contact, s);
+    contact.checkAllRead();
+
+    const auto actuation = Dictionary::readFile(theCase.constant("actuationProperties"));
+    s.actuation = readActuation(actuation);
+    actuation.checkAllRead();
+    return s;
+}
+
+} // namespace softgrain::coupling

@@ -1,0 +1,94 @@
+#pragma once
+// Everything the coupled solver reads from a case, as plain values: system/controlDict and
+// constant/{materialProperties, contactProperties, actuationProperties}. Reading checks every
+// value and every keyword (a typo is an error naming file:line and the nearest valid keyword).
+//
+// The quasi-static knobs are all here and all reported in the log: load-time scaling
+// (actuationTime), membrane mass scaling, particle density and stiffness scaling, damping.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Case.hpp"
+#include "dem/ContactModel.hpp"
+#include "dem/Material.hpp"
+#include "dem/Vec3.hpp"
+#include "fem/ExplicitSolver.hpp"
+
+namespace softgrain::coupling {
+
+struct MembraneSettings {
+    std::string materialModel;        // neoHookean | stVenantKirchhoff
+    fem::Material material;
+    double density = 950;
+    fem::Formulation formulation = fem::Formulation::onePointHourglass;
+    fem::HourglassControl hourglass;
+    double contactYoungsModulus = 0;  // the membrane as a DEM wall (Hertz with R -> infinity)
+    double contactPoissonRatio = 0;
+};
+
+struct EndBoardSettings {
+    double density = 7800;
+    double thickness = 0.002;         // the board covers the tip face, this thick
+};
+
+struct TimeStepSettings {
+    bool automatic = true;
+    double demSafetyFactor = 0.2;     // of the Rayleigh step
+    double femSafetyFactor = 0.9;     // of the critical step estimate
+    int subCycles = 10;               // DEM steps per FEM step (the paper's 10); 1 = synchronous
+    double fixedDemStep = 0;          // when not automatic
+};
+
+struct QuasiStaticSettings {
+    double membraneMassScaling = 1.0;        // multiplies the membrane density (>= 1)
+    double particleDensityScaling = 1.0;     // multiplies the particle densities
+    double particleStiffnessScaling = 1.0;   // multiplies the particle Young's moduli (<= 1)
+    double membraneDamping = 0.0;            // mass-proportional, 1/s
+    double particleDamping = 0.0;            // global viscous drag on particle velocities, 1/s
+};
+
+struct FailureLimits {
+    double maxOverlapFraction = 0.5;   // largest overlap / radius before the run stops
+    double energyGrowthFactor = 100;   // total energy above this times the work put in
+};
+
+struct ControlSettings {
+    double endTime = 0.1;
+    double writeInterval = 0.05;
+    double progressInterval = 5.0;     // wall-clock seconds between progress lines
+    bool deterministic = true;
+    dem::Vec3 gravity{};
+    TimeStepSettings timeStep;
+    QuasiStaticSettings quasiStatic;
+    FailureLimits limits;
+};
+
+enum class ActuationMode { shrinkage, expansion, pneumatic, vacuum };
+
+struct ActuationSettings {
+    ActuationMode mode = ActuationMode::shrinkage;
+    std::string modeName = "shrinkage";
+    std::string law = "linear";        // ramp over normalised time tau = t / actuationTime
+    double actuationTime = 0.1;        // load-time scaling: the paper's 10 s in this many seconds
+    double finalStrain = -0.3;         // shrinkage: gamma (T1 - T0); expansion: alpha (T1 - T0)
+    double pressure = 0;               // pneumatic (> 0 inflates) and vacuum (< 0), Pa
+    int chamber = 1;                   // expansion, pneumatic, vacuum
+    double gamma = 0, temperatureRise = 0;   // as given, for the log
+};
+
+struct CaseSettings {
+    ControlSettings control;
+    MembraneSettings membrane;
+    EndBoardSettings endBoard;
+    dem::MaterialTable particleMaterials;   // in the order of constant/materialProperties
+    dem::ContactModelSelection contactSelection;
+    dem::ContactModel contact;
+    ActuationSettings actuation;
+};
+
+CaseSettings readCaseSettings(const core::Case& theCase);
+
+std::string toString(ActuationMode mode);
+
+} // namespace softgrain::coupling

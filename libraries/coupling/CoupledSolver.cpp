@@ -1,0 +1,263 @@
+#include "coupling/CoupledSolver.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+
+#include "dem/TimeStep.hpp"
+#include "fem/Eigenstrain.hpp"
+
+namespace softgrain::coupling {
+namespace {
+
+// The membrane is the last DEM material: the particles' own come first, in file order.
+dem::MaterialTable demMaterials(const CaseSettings& s)
+{
+    dem::MaterialTable table = s.particleMaterials;
+    for (auto& m : table) {
+        m.youngsModulus *= s.control.quasiStatic.particleStiffnessScaling;
+        m.density *= s.control.quasiStatic.particleDensityScaling;
+    }
+    table.push_back({"membrane", s.membrane.density, s.membrane.contactYoungsModulus, s.membrane.contactPoissonRatio});
+    return table;
+}
+
+double smallestRadius(const dem::ParticleData& p)
+{
+    double r = std::numeric_limits<double>::max();
+    for (double x : p.radius) r = std::min(r, x);
+    return p.size() ? r : 1e-3;
+}
+
+// Solid angle of triangle (a, b, c) seen from the origin (Van Oosterom & Strackee 1983).
+double solidAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double numerator = a.dot(b.cross(c));
+    const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    return 2.0 * std::atan2(numerator, denominator);
+}
+
+} // namespace
+
+CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& mesh, dem::ParticleData particles)
+    : settings_(settings), mesh_(mesh)
+{
+    const auto& q = settings_.control.quasiStatic;
+    for (std::size_t k = 1; k <= 2; ++k)
+        if (mesh_.faceGroups.count("chamber" + std::to_string(k))) chamberGroups_.push_back("chamber" + std::to_string(k));
+
+    // The membrane: fixed top face, rigid end board tied to the tip face.
+    fem::SolverOptions options;
+    options.formulation = settings_.membrane.formulation;
+    options.hourglass = settings_.membrane.hourglass;
+    options.density = settings_.membrane.density * q.membraneMassScaling;
+    options.timeStepSafetyFactor = settings_.control.timeStep.femSafetyFactor;
+    options.massDamping = q.membraneDamping;
+    options.threads = 0;
+    fem_ = std::make_unique<fem::ExplicitSolver>(mesh_, settings_.membrane.material, options);
+    fem_->fixNodes(mesh_.nodesOf("fixed"));
+    {
+        const auto tipNodes = mesh_.nodesOf("tip");
+        Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
+        for (auto n : tipNodes) {
+            low = low.cwiseMin(mesh_.nodes[n]);
+            high = high.cwiseMax(mesh_.nodes[n]);
+        }
+        const double t = settings_.endBoard.thickness;
+        const Eigen::Vector3d size(high.x() - low.x(), high.y() - low.y(), t);
+        const Eigen::Vector3d centre(0.5 * (low.x() + high.x()), 0.5 * (low.y() + high.y()), low.z() - 0.5 * t);
+        endBoard_ = fem_->tieRigidBody(tipNodes, fem::RigidBodyProperties::box(settings_.endBoard.density, size, centre));
+    }
+
+    // The particles, with density and stiffness scaling, and the membrane as their wall.
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        particles.mass[i] *= q.particleDensityScaling;
+        particles.inertia[i] *= q.particleDensityScaling;
+    }
+    dem::MaterialTable materials = demMaterials(settings_);
+    const int membraneMaterial = static_cast<int>(materials.size()) - 1;
+    dem::DemSettings demSettings;
+    demSettings.skin = 0.2 * smallestRadius(particles);
+    demSettings.gravity = settings_.control.gravity;
+    demSettings.accumulation = settings_.control.deterministic ? dem::ForceAccumulation::deterministic : dem::ForceAccumulation::direct;
+    dem_ = std::make_unique<dem::DemSimulation>(std::move(particles), materials, settings_.contact, demSettings);
+    membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);
+    wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall());
+
+    setUpActuation();
+    chooseTimeSteps();
+}
+
+void CoupledSolver::setUpActuation()
+{
+    const auto& a = settings_.actuation;
+    const fem::RampShape shape = fem::rampLawByName(a.law);
+    switch (a.mode) {
+    case ActuationMode::shrinkage: {
+        std::vector<std::int32_t> all(mesh_.hexes.size());
+        std::iota(all.begin(), all.end(), 0);
+        fem_->addEigenstrain(all, fem::EigenstrainHistory{shape, a.finalStrain, 0.0, a.actuationTime});
+        std::printf("Actuation: membrane eigenstrain %s to %g over %g s\n", a.law.c_str(), a.finalStrain, a.actuationTime);
+        break;
+    }
+    case ActuationMode::expansion: {
+        dem::RadiusGrowthSettings g;
+        g.law = a.law;
+        g.expansionCoefficient = a.gamma;
+        g.initialTemperature = 0.0;
+        g.finalTemperature = a.temperatureRise;
+        g.startTime = 0.0;
+        g.endTime = a.actuationTime;
+        g.chamber = a.chamber;
+        dem_->setRadiusGrowth(dem::RadiusGrowth(g, dem_->particles()));
+        std::printf("Actuation: chamber %d particles grow %s by %g over %g s (mass constant)\n", a.chamber, a.law.c_str(), a.finalStrain, a.actuationTime);
+        break;
+    }
+    case ActuationMode::pneumatic:
+    case ActuationMode::vacuum: {
+        const std::string group = "chamber" + std::to_string(a.chamber);
+        if (!mesh_.faceGroups.count(group)) throw SimulationFailure("actuation chamber " + group + " is not in the mesh");
+        const double p = a.pressure, duration = a.actuationTime;
+        fem_->addFollowerPressure(group, [shape, p, duration](double t) { return p * shape(std::clamp(t / duration, 0.0, 1.0)); });
+        std::printf("Actuation: %s pressure %g Pa on %s, %s over %g s\n", toString(a.mode).c_str(), p, group.c_str(), a.law.c_str(), duration);
+        break;
+    }
+    }
+}
+
+void CoupledSolver::chooseTimeSteps()
+{
+    const auto& t = settings_.control.timeStep;
+    steps_.subCycles = t.subCycles;
+    steps_.rayleigh = dem_->particles().size() ? dem::rayleighTimeStep(dem_->particles(), dem_->materials()) : 1.0;
+    steps_.femCritical = fem_->criticalTimeStep();
+    const double femStable = fem_->stableTimeStep();
+    if (t.automatic) {
+        steps_.dem = t.demSafetyFactor * steps_.rayleigh;
+        steps_.fem = steps_.dem * steps_.subCycles;
+        if (steps_.fem > femStable) {   // the membrane limits: shorten both
+            steps_.fem = femStable;
+            steps_.dem = femStable / steps_.subCycles;
+        }
+    } else {
+        steps_.dem = t.fixedDemStep;
+        steps_.fem = steps_.dem * steps_.subCycles;
+        if (dem_->particles().size()) {
+            const auto assessment = dem::checkTimeStep(steps_.dem, dem_->particles(), dem_->materials(), 1.0);
+            if (assessment.warning) std::cout << "Warning: " << *assessment.warning << '\n';
+        }
+        if (steps_.fem > steps_.femCritical)
+            throw SimulationFailure("the fixed FEM step " + std::to_string(steps_.fem) + " s (demTimeStep x subCycles) is above the membrane's critical step "
+                                    + std::to_string(steps_.femCritical) + " s: the run would blow up. Reduce system/controlDict timeStep/demTimeStep or subCycles, "
+                                    "raise quasiStatic/membraneMassScaling, or use timeStep { mode automatic; }");
+    }
+    // Whole FEM steps per write interval, so that time directories fall on round times.
+    const double interval = settings_.control.writeInterval;
+    const double stepsPerWrite = std::ceil(interval / steps_.fem - 1e-9);
+    steps_.fem = interval / stepsPerWrite;
+    steps_.dem = steps_.fem / steps_.subCycles;
+    dem_->setTimeStep(steps_.dem);
+}
+
+void CoupledSolver::advanceCycle()
+{
+    auto& wall = dem_->triangulatedWall(wallIndex_);
+    const double drag = settings_.control.quasiStatic.particleDamping;
+    const double dragFactor = std::exp(-drag * steps_.dem);
+    // 1. The wall takes the membrane's current surface.
+    membraneWall_->updateWall(wall, *fem_);
+    // 2. DEM sub-steps against it.
+    for (int s = 0; s < steps_.subCycles; ++s) {
+        dem_->step();
+        membraneWall_->accumulate(wall);
+        if (drag > 0) {
+            auto& p = dem_->particles();
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                p.vx[i] *= dragFactor; p.vy[i] *= dragFactor; p.vz[i] *= dragFactor;
+                p.wx[i] *= dragFactor; p.wy[i] *= dragFactor; p.wz[i] *= dragFactor;
+            }
+        }
+    }
+    // 3. Their mean reaction loads the membrane.
+    membraneWall_->applyTo(*fem_);
+    // 4. One FEM step.
+    fem_->step(steps_.fem);
+}
+
+Diagnostics CoupledSolver::diagnostics() const
+{
+    Diagnostics d;
+    const auto& p = dem_->particles();
+    d.demKinetic = p.kineticEnergy();
+    d.contactElastic = dem_->contactElasticEnergy();
+    d.particleContacts = dem_->particleContactCount();
+    const auto& e = fem_->energy();
+    d.femKinetic = e.kinetic;
+    d.femInternal = e.internal + e.hourglass;
+    d.femExternalWork = e.externalWork;
+    d.eigenstrainWork = e.eigenstrainWork;
+    d.femBalanceError = e.relativeBalanceError();
+    const auto& list = dem_->neighbourList();
+    const auto rowStart = list.rowStart();
+    const auto partner = list.partner();
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+        for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(partner[k]);
+            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+            const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+            const double fraction = overlap / std::min(p.radius[i], p.radius[j]);
+            if (fraction > d.largestOverlapFraction) { d.largestOverlapFraction = fraction; d.largestOverlapParticle = i; }
+        }
+    const auto& wall = dem_->triangulatedWall(wallIndex_);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (const auto& c : wall.contactsOf(i))
+            if (c.overlap / p.radius[i] > d.largestOverlapFraction) { d.largestOverlapFraction = c.overlap / p.radius[i]; d.largestOverlapParticle = i; }
+        d.largestParticleSpeed = std::max(d.largestParticleSpeed, std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
+    }
+    return d;
+}
+
+std::size_t CoupledSolver::particlesOutside() const
+{
+    // Winding number of each cavity's deformed surface around each particle centre: 1 inside.
+    const auto& p = dem_->particles();
+    const auto& x = fem_->positions();
+    std::vector<std::size_t> outside(p.size(), 0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const std::string group = "chamber" + std::to_string(p.chamber[i]);
+        const auto it = mesh_.faceGroups.find(group);
+        if (it == mesh_.faceGroups.end()) continue;
+        const Eigen::Vector3d c(p.x[i], p.y[i], p.z[i]);
+        double angle = 0;
+        for (const auto& q : it->second.faces) {
+            const Eigen::Vector3d a = x[q[0]] - c, b = x[q[1]] - c, cc = x[q[2]] - c, d = x[q[3]] - c;
+            angle += solidAngle(a, b, cc) + solidAngle(a, cc, d);
+        }
+        // The faces point into the cavity, so an inside point sees -4 pi.
+        if (std::abs(angle / (4 * M_PI) + 1.0) > 0.5) outside[i] = 1;
+    }
+    return std::accumulate(outside.begin(), outside.end(), std::size_t{0});
+}
+
+void CoupledSolver::checkHealth(const Diagnostics& d) const
+{
+    const auto& p = dem_->particles();
+    char where[256];
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i])) {
+            std::snprintf(where, sizeof where, "particle %zu has a NaN or infinite position or velocity at t = %.6g s (cycle %lld)", i, time(),
+                          static_cast<long long>(cycles()));
+            throw SimulationFailure(std::string(where) + ": the DEM step is above its stable limit; lower timeStep/demSafetyFactor or the particle stiffness");
+        }
+    if (d.largestOverlapFraction > settings_.control.limits.maxOverlapFraction) {
+        const auto i = d.largestOverlapParticle;
+        std::snprintf(where, sizeof where, "particle %zu at (%.4g, %.4g, %.4g) m overlaps by %.3g of its radius at t = %.6g s, above failure/maxOverlapFraction = %.3g",
+                      i, p.x[i], p.y[i], p.z[i], d.largestOverlapFraction, time(), settings_.control.limits.maxOverlapFraction);
+        throw SimulationFailure(std::string(where) + ": contacts too soft for the load (particleStiffnessScaling too small?) or particles tunnelling");
+    }
+}
+
+} // namespace softgrain::coupling

@@ -1,0 +1,88 @@
+#pragma once
+// The coupled DEM-FEM solver. One coupling cycle is four plain stages (as in Chrono's DEM-FEA
+// co-simulation):
+//   1. the DEM wall takes the membrane's current surface (positions and velocities);
+//   2. N DEM sub-steps of the particles against that surface, summing the wall's node reactions;
+//   3. the mean reaction goes to the membrane's nodes as external loads;
+//   4. one FEM step of N times the DEM step.
+// Between cycles the actuation (eigenstrain, particle growth, pressure) follows its ramp in time.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "coupling/CaseSettings.hpp"
+#include "coupling/MembraneWall.hpp"
+#include "dem/DemSimulation.hpp"
+#include "fem/ExplicitSolver.hpp"
+#include "mesh/HexMesh.hpp"
+
+namespace softgrain::coupling {
+
+// Why a run stopped: what failed, where and when. The solver keeps the last good time directory.
+struct SimulationFailure : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct TimeSteps {
+    double dem = 0, fem = 0;
+    int subCycles = 1;
+    double rayleigh = 0;       // of the (scaled) particles
+    double femCritical = 0;    // estimate, after mass scaling
+};
+
+struct Diagnostics {
+    double demKinetic = 0, contactElastic = 0;
+    double femKinetic = 0, femInternal = 0, femExternalWork = 0, femBalanceError = 0, eigenstrainWork = 0;
+    double largestOverlapFraction = 0;   // overlap / radius, particle pairs and membrane contacts
+    std::size_t largestOverlapParticle = 0;
+    double largestParticleSpeed = 0;
+    std::size_t particleContacts = 0;
+    double kineticToInternal() const
+    {
+        const double stored = femInternal + contactElastic;
+        return stored > 0 ? (demKinetic + femKinetic) / stored : 0.0;
+    }
+};
+
+class CoupledSolver {
+public:
+    CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& mesh, dem::ParticleData particles);
+
+    // One coupling cycle (stages 1-4). Throws SimulationFailure or fem::SimulationError.
+    void advanceCycle();
+
+    double time() const { return fem_->time(); }
+    std::int64_t cycles() const { return fem_->stepCount(); }
+    const TimeSteps& timeSteps() const { return steps_; }
+    Diagnostics diagnostics() const;
+    // Throws SimulationFailure naming what failed: NaN, excessive overlap, particles outside.
+    void checkHealth(const Diagnostics& d) const;
+    // Particles whose centre is not inside its own chamber's deformed cavity.
+    std::size_t particlesOutside() const;
+
+    const fem::ExplicitSolver& fem() const { return *fem_; }
+    fem::ExplicitSolver& fem() { return *fem_; }
+    const dem::DemSimulation& dem() const { return *dem_; }
+    dem::DemSimulation& dem() { return *dem_; }
+    const mesh::HexMesh& mesh() const { return mesh_; }
+    const CaseSettings& settings() const { return settings_; }
+    std::size_t endBoard() const { return endBoard_; }
+    // The masses as simulated (particle density scaling applied) over the physical ones.
+    double particleDensityScaling() const { return settings_.control.quasiStatic.particleDensityScaling; }
+
+private:
+    void chooseTimeSteps();
+    void setUpActuation();
+
+    CaseSettings settings_;
+    mesh::HexMesh mesh_;
+    std::unique_ptr<fem::ExplicitSolver> fem_;
+    std::unique_ptr<dem::DemSimulation> dem_;
+    std::unique_ptr<MembraneWall> membraneWall_;
+    std::size_t wallIndex_ = 0;
+    std::size_t endBoard_ = 0;
+    TimeSteps steps_;
+    std::vector<std::string> chamberGroups_;
+};
+
+} // namespace softgrain::coupling

@@ -1,0 +1,84 @@
+#include "coupling/MembraneWall.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace softgrain::coupling {
+
+MembraneWall::MembraneWall(const mesh::HexMesh& mesh, const std::vector<std::string>& faceGroups, int wallMaterial)
+    : material_(wallMaterial)
+{
+    std::unordered_map<std::int32_t, int> wallNode;
+    const auto local = [&](std::int32_t node) {
+        const auto [it, inserted] = wallNode.try_emplace(node, static_cast<int>(meshNode_.size()));
+        if (inserted) meshNode_.push_back(node);
+        return it->second;
+    };
+    for (const auto& name : faceGroups) {
+        const auto group = mesh.faceGroups.find(name);
+        if (group == mesh.faceGroups.end()) throw std::invalid_argument("the mesh has no face group '" + name + "'");
+        // The faces point out of the material, into the cavity: towards the particles, which is
+        // the side the wall pushes them to.
+        for (const auto& q : group->second.faces) {
+            const int a = local(q[0]), b = local(q[1]), c = local(q[2]), d = local(q[3]);
+            triangles_.push_back({a, b, c});
+            triangles_.push_back({a, c, d});
+        }
+    }
+    const std::size_t n = meshNode_.size();
+    for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &sumFx_, &sumFy_, &sumFz_}) v->assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        x_[i] = mesh.nodes.x[meshNode_[i]];
+        y_[i] = mesh.nodes.y[meshNode_[i]];
+        z_[i] = mesh.nodes.z[meshNode_[i]];
+    }
+}
+
+dem::TriangulatedWall MembraneWall::makeWall() const
+{
+    return dem::TriangulatedWall(x_, y_, z_, triangles_, material_);
+}
+
+void MembraneWall::updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSolver& fem)
+{
+    const auto& x = fem.positions();
+    const auto& v = fem.velocities();
+    for (std::size_t i = 0; i < meshNode_.size(); ++i) {
+        const auto n = static_cast<std::size_t>(meshNode_[i]);
+        x_[i] = x.x[n]; y_[i] = x.y[n]; z_[i] = x.z[n];
+        vx_[i] = v.x[n]; vy_[i] = v.y[n]; vz_[i] = v.z[n];
+    }
+    wall.setNodePositions(x_, y_, z_);
+    wall.setNodeVelocities(vx_, vy_, vz_);
+}
+
+void MembraneWall::accumulate(const dem::TriangulatedWall& wall)
+{
+    const auto fx = wall.nodeForceX(), fy = wall.nodeForceY(), fz = wall.nodeForceZ();
+    for (std::size_t i = 0; i < meshNode_.size(); ++i) {
+        sumFx_[i] += fx[i];
+        sumFy_[i] += fy[i];
+        sumFz_[i] += fz[i];
+    }
+    ++steps_;
+}
+
+void MembraneWall::applyTo(fem::ExplicitSolver& fem)
+{
+    if (steps_ == 0) return;
+    auto& f = fem.externalForces();
+    const double mean = 1.0 / steps_;
+    for (std::size_t i = 0; i < meshNode_.size(); ++i) {
+        const auto n = static_cast<std::size_t>(meshNode_[i]);
+        f.x[n] += sumFx_[i] * mean;
+        f.y[n] += sumFy_[i] * mean;
+        f.z[n] += sumFz_[i] * mean;
+    }
+    std::fill(sumFx_.begin(), sumFx_.end(), 0.0);
+    std::fill(sumFy_.begin(), sumFy_.end(), 0.0);
+    std::fill(sumFz_.begin(), sumFz_.end(), 0.0);
+    steps_ = 0;
+}
+
+} // namespace softgrain::coupling

@@ -1,0 +1,145 @@
+// plotCase: PNG plots of a case's post-processing results, made headless with gnuplot.
+//
+// Description
+//     Reads the tables of tipDisplacement and chamberVolume for one start time (default: the
+//     earliest under postProcessing/tipDisplacement/) and writes, under
+//     postProcessing/plotCase/<startTime>/:
+//       tipTrajectory.png   the tip centre's path, delta_z against delta_x, mm
+//       bendingAngle.png    phi_max and phi_tip against time, deg
+//       fingerShape.png     the axis (x, z) at the last time beside the reference, mm
+//       volumeRatio.png     J per chamber against time (when chamberVolume has run)
+//       plots.gp            the gnuplot script that made them (edit and rerun: gnuplot plots.gp)
+//     Uses gnuplot's `png` terminal (libgd), which Debian's gnuplot-nox has; each PNG is written
+//     under a temporary name and renamed into place. Existing plots are kept unless -overwrite.
+//
+// Usage
+//     plotCase [-case DIR] [-startTime NAME] [-gnuplot PATH] [-overwrite]
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/Application.hpp"
+#include "core/Dictionary.hpp"
+#include "core/InputError.hpp"
+#include "postProcessing/ResultTable.hpp"
+
+using namespace softgrain;
+using namespace softgrain::postProcessing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The earliest start time (by value) that tipDisplacement wrote.
+std::string earliestStartTime(const fs::path& utilityDirectory)
+{
+    std::optional<std::pair<double, std::string>> best;
+    if (fs::is_directory(utilityDirectory))
+        for (const auto& entry : fs::directory_iterator(utilityDirectory)) {
+            const std::string name = entry.path().filename().string();
+            char* end = nullptr;
+            const double value = std::strtod(name.c_str(), &end);
+            if (!entry.is_directory() || end == name.c_str() || *end != '\0') continue;
+            if (!best || value < best->first) best = {value, name};
+        }
+    if (!best) throw core::InputError({utilityDirectory.string(), 0}, "", "no results to plot: run tipDisplacement first");
+    return best->second;
+}
+
+// Text built piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+std::string join(std::initializer_list<std::string_view> parts)
+{
+    std::string text;
+    for (const auto part : parts) text.append(part);
+    return text;
+}
+
+// gnuplot's column expression for a named column, as `(scale*$n)`.
+std::string column(const ParsedTable& table, const fs::path& file, const std::string& name, double scale = 1.0)
+{
+    return join({"(", formatNumber(scale), "*$", std::to_string(table.column(name, file) + 1), ")"});
+}
+
+std::string singleQuoted(const fs::path& p) { return join({"'", p.string(), "'"}); }
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    const core::AppInfo info{"plotCase", "PNG plots (gnuplot, headless) of the tip trajectory, bending angle, finger shape and volume ratio.",
+                             {{"startTime", "NAME", "which postProcessing/<utility>/<startTime> results to plot (default: the earliest)"},
+                              {"gnuplot", "PATH", "the gnuplot executable (default: gnuplot on PATH)"},
+                              {"overwrite", "", "replace existing plots"}},
+                             false};
+    return core::runApplication(argc, argv, info, [](const core::ArgList& args) {
+        const core::Case theCase(args.casePath());
+        const auto results = theCase.root() / "postProcessing";
+        const std::string startTime = args.found("startTime") ? args.get("startTime") : earliestStartTime(results / "tipDisplacement");
+        const auto tipFile = results / "tipDisplacement" / startTime / "tipDisplacement.dat";
+        const auto axisFile = results / "tipDisplacement" / startTime / "axis.dat";
+        const auto volumeFile = results / "chamberVolume" / startTime / "chamberVolume.dat";
+        const auto tip = readTable(tipFile);
+        const auto axis = readTable(axisFile);
+        const bool haveVolumes = fs::exists(volumeFile);
+
+        std::vector<std::string> pictures{"tipTrajectory.png", "bendingAngle.png", "fingerShape.png"};
+        if (haveVolumes) pictures.push_back("volumeRatio.png");
+        else std::printf("No %s: skipping the volume ratio plot (run chamberVolume)\n", volumeFile.string().c_str());
+        const auto directory = resultDirectory(theCase, "plotCase", startTime, pictures, args.found("overwrite"));
+        fs::create_directories(directory);
+        const auto temporary = [&](const std::string& name) { return directory / join({".", name, ".tmp"}); };
+
+        // 1. The gnuplot script, columns looked up by name in each table's header.
+        std::string script = join({"# Written by plotCase for ", theCase.root().string(), ", start time ", startTime, "\n",
+                                   "set terminal png size 900,650 noenhanced\nset grid\nset key top left\n"});
+        script += join({"set output ", singleQuoted(temporary("tipTrajectory.png")), "\nset title 'Tip trajectory (tip face centre)'\n",
+                        "set xlabel 'delta_x [mm]'\nset ylabel 'delta_z [mm]'\nset size ratio -1\n", "plot ", singleQuoted(tipFile), " using ",
+                        column(tip, tipFile, "delta_x", 1e3), ":", column(tip, tipFile, "delta_z", 1e3),
+                        " with linespoints pt 7 title 'tip path'\nset size noratio\n"});
+        script += join({"set output ", singleQuoted(temporary("bendingAngle.png")), "\nset title 'Bending angle'\n",
+                        "set xlabel 'time [s]'\nset ylabel 'phi [deg]'\n", "plot ", singleQuoted(tipFile), " using ", column(tip, tipFile, "time"), ":",
+                        column(tip, tipFile, "phi_max"), " with linespoints pt 7 title 'phi_max', '' using ", column(tip, tipFile, "time"), ":",
+                        column(tip, tipFile, "phi_tip"), " with linespoints pt 6 title 'phi_tip'\n"});
+        // The reference axis point is the current one minus its displacement: x - ux against z0.
+        const std::string referenceX = join({"(1e3*($", std::to_string(axis.column("x", axisFile) + 1), "-$",
+                                             std::to_string(axis.column("ux", axisFile) + 1), "))"});
+        script += join({"set output ", singleQuoted(temporary("fingerShape.png")), "\nset title 'Finger axis at the last time'\n",
+                        "set xlabel 'x [mm]'\nset ylabel 'z [mm]'\nset size ratio -1\n", "plot ", singleQuoted(axisFile), " using ",
+                        column(axis, axisFile, "x", 1e3), ":", column(axis, axisFile, "z", 1e3), " with linespoints pt 7 title 'deformed', '' using ",
+                        referenceX, ":", column(axis, axisFile, "z0", 1e3), " with lines dt 2 title 'reference'\nset size noratio\n"});
+        if (haveVolumes) {
+            const auto volumes = readTable(volumeFile);
+            script += join({"set output ", singleQuoted(temporary("volumeRatio.png")), "\nset title 'Chamber volume ratio J = V_initial / V'\n",
+                            "set xlabel 'time [s]'\nset ylabel 'J [-]'\nplot "});
+            std::string separator;
+            for (const auto& c : volumes.columns) {
+                if (c.name.empty() || c.name[0] != 'J') continue;
+                script += join({separator, singleQuoted(volumeFile), " using ", column(volumes, volumeFile, "time"), ":", column(volumes, volumeFile, c.name),
+                                " with linespoints pt 7 title '", c.name, "'"});
+                separator = ", ";
+            }
+            script += "\n";
+        }
+        script += "unset output\n";
+        const auto scriptFile = directory / "plots.gp";
+        core::writeFileAtomically(scriptFile, script);
+
+        // 2. Run gnuplot, then move each finished picture into place.
+        const std::string gnuplot = args.getOrDefault("gnuplot", "gnuplot");
+        const std::string command = join({singleQuoted(fs::path(gnuplot)), " ", singleQuoted(scriptFile), " 2> ", singleQuoted(directory / "log.gnuplot")});
+        if (std::system(command.c_str()) != 0)
+            throw std::runtime_error(join({"gnuplot failed (see ", (directory / "log.gnuplot").string(),
+                                           "); is it installed? Debian: apt-get install gnuplot-nox"}));
+        for (const auto& name : pictures) {
+            if (!fs::exists(temporary(name)) || fs::file_size(temporary(name)) == 0) throw std::runtime_error(join({"gnuplot wrote no ", name}));
+            fs::rename(temporary(name), directory / name);
+            std::printf("Wrote %s\n", (directory / name).string().c_str());
+        }
+        return 0;
+    });
+}

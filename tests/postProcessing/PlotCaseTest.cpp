@@ -1,0 +1,60 @@
+// plotCase end to end: a finger bending over time (a constant-curvature bend growing to 90
+// degrees, with a uniform 10% shrinkage about the fixed end's centre), then tipDisplacement,
+// chamberVolume and plotCase. Checks that each PNG exists, is non-empty and is a PNG (its 8-byte
+// signature). What the pictures show was checked by eye when this test was written (see
+// docs/postProcessing.md); the case is left in the temporary directory for a look.
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "SyntheticCase.hpp"
+
+using namespace softgrain;
+using namespace softgrain::postProcessing::synthetic;
+
+namespace {
+
+constexpr double W = 0.046, b = 0.040, L = 0.048;
+
+bool isPng(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    char signature[8] = {};
+    in.read(signature, 8);
+    return in && std::string(signature, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
+TEST(PlotCase, WritesNonEmptyPngsOfABendingFinger)
+{
+    const auto dir = makeMeshedCase("plotCase", "L 0.048; elementSize 0.004;\n");
+    const auto reference = readReferenceMesh(dir);
+    for (int step = 0; step <= 5; ++step) {
+        const double tau = step / 5.0, angle = tau * std::numbers::pi / 2, shrink = 1 - 0.1 * tau;
+        const std::string time = step == 0 ? "0" : step == 5 ? "1" : "0." + std::to_string(2 * step);
+        writeMovedMembrane(dir, time, reference, [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+            const Eigen::Vector3d q = Eigen::Vector3d(W / 2, b / 2, 0) + shrink * (p - Eigen::Vector3d(W / 2, b / 2, 0));
+            if (angle == 0) return q;
+            const double kappa = angle / (shrink * L), e = q.x() - W / 2, s = -q.z(), r = 1 / kappa - e;
+            return {W / 2 + 1 / kappa - r * std::cos(kappa * s), q.y(), -r * std::sin(kappa * s)};
+        });
+    }
+    for (const char* exe : {TIP_DISPLACEMENT_EXE, CHAMBER_VOLUME_EXE}) {
+        const auto run = runApplication(exe, dir);
+        ASSERT_EQ(run.exitCode, 0) << run.log;
+    }
+    const auto run = runApplication(PLOT_CASE_EXE, dir);
+    ASSERT_EQ(run.exitCode, 0) << run.log;
+    for (const char* name : {"tipTrajectory.png", "bendingAngle.png", "fingerShape.png", "volumeRatio.png"}) {
+        const auto png = dir / "postProcessing" / "plotCase" / "0" / name;
+        ASSERT_TRUE(std::filesystem::exists(png)) << png << '\n' << run.log;
+        EXPECT_GT(std::filesystem::file_size(png), 1000u) << png;
+        EXPECT_TRUE(isPng(png)) << png;
+    }
+    // A second run keeps the plots unless told otherwise.
+    EXPECT_EQ(runApplication(PLOT_CASE_EXE, dir).exitCode, 1);
+    EXPECT_EQ(runApplication(PLOT_CASE_EXE, dir, "-overwrite").exitCode, 0);
+}
+
+} // namespace

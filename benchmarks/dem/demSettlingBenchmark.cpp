@@ -8,6 +8,7 @@
 //   steps     timed steps of 1e-6 s after the warm-up steps (default 0).
 //   --report  print the kinetic energy and the rate every N steps (settling progress).
 //   --gravity magnitude of gravity, m/s^2 (default 9.81; the settling stage uses more).
+//   --accumulation deterministic (default) or direct.
 // Threads: OMP_NUM_THREADS. Prints one line with the particle-steps per second.
 // The scene's constants (material, contact, time step, skin) are those of settling.liggghts.in.
 #include "dem/DemSimulation.hpp"
@@ -98,11 +99,15 @@ int main(int argc, char** argv)
         long warmup = 0;
         long report = 0;
         double gravity = 9.81;
+        ForceAccumulation accumulation = ForceAccumulation::deterministic;
         std::string output;
         for (int a = 3; a + 1 < argc; a += 2) {
             const std::string option = argv[a];
             if (option == "--warmup")
                 warmup = std::stol(argv[a + 1]);
+            else if (option == "--accumulation")
+                accumulation = std::string(argv[a + 1]) == "direct" ? ForceAccumulation::direct
+                                                                     : ForceAccumulation::deterministic;
             else if (option == "--gravity")
                 gravity = std::stod(argv[a + 1]);
             else if (option == "--report")
@@ -120,6 +125,7 @@ int main(int argc, char** argv)
         if (check.warning)
             std::cerr << "warning: " << *check.warning << "\n";
         DemSettings settings{dt, 4e-4, {0.0, 0.0, -gravity}};
+        settings.accumulation = accumulation;
         DemSimulation sim(std::move(bed.particles), materials,
                           makeContactModel({}, {{"restitution", 0.5}, {"friction", 0.5}}), settings);
         sim.addPlaneWall(PlaneWall({bed.lower[0], 0, 0}, {1, 0, 0}, 0));

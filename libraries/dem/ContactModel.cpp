@@ -15,12 +15,6 @@ RestitutionDamping RestitutionDamping::fromRestitution(double e)
     return {e, logE / std::sqrt(logE * logE + std::numbers::pi * std::numbers::pi)};
 }
 
-double RestitutionDamping::coefficient(double stiffness, double reducedMass) const
-{
-    // beta <= 0, so the coefficient is >= 0.
-    return -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(stiffness * reducedMass);
-}
-
 namespace {
 
 double nonNegative(const ModelCoefficients& c, std::string_view key)

@@ -6,6 +6,7 @@
 // fully inlined. The names valid for each slot come from the tables below.
 #include "dem/ModelCoefficients.hpp"
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -25,7 +26,11 @@ struct RestitutionDamping {
     double beta = 0.0;
 
     static RestitutionDamping fromRestitution(double e);
-    [[nodiscard]] double coefficient(double stiffness, double reducedMass) const;
+    [[nodiscard]] double coefficient(double stiffness, double reducedMass) const
+    {
+        // beta <= 0, so the coefficient is >= 0.
+        return -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(stiffness * reducedMass);
+    }
     [[nodiscard]] double normalCoefficient(double normalStiffness, double reducedMass) const
     {
         return coefficient(normalStiffness, reducedMass);

@@ -29,6 +29,8 @@ std::size_t DemSimulation::addPlaneWall(const PlaneWall& wall)
 {
     if (wall.material < 0 || static_cast<std::size_t>(wall.material) >= materials_.size())
         throw std::out_of_range("DEM: plane wall material index out of range");
+    if (planes_.size() == 32)
+        throw std::length_error("DEM: at most 32 plane walls");
     planes_.push_back(wall);
     planeShear_.emplace_back(particles_.size());
     forcesCurrent_ = false;
@@ -58,6 +60,7 @@ void DemSimulation::updateContactSearch()
         mesh.wall.rebuildCandidates(particles_, neighbours_.grid(), settings_.skin);
     for (auto& shear : planeShear_)
         shear.resize(particles_.size());
+    planeTouching_.resize(particles_.size(), 0);
 }
 
 void DemSimulation::computeForces()
@@ -80,13 +83,18 @@ void DemSimulation::computeForces()
     }
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     const bool threaded = n >= settings_.minimumParticlesForThreads;
+    // Local views: the force loops write through references, and plain spans let the compiler
+    // keep the array addresses in registers.
+    const std::span<const double> x = p.x, y = p.y, z = p.z, vx = p.vx, vy = p.vy, vz = p.vz;
+    const std::span<const double> wx = p.wx, wy = p.wy, wz = p.wz, radius = p.radius, mass = p.mass;
+    const std::span<const int> material = p.material;
 
     withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
         // Force on i, torques on i and j of pair (i, j); false when the pair does not touch.
         const auto pairContact = [&](std::size_t i, std::size_t j, Vec3& shear, Vec3& force, Vec3& torqueI,
                                      Vec3& torqueJ) {
-            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-            const double reach = p.radius[i] + p.radius[j];
+            const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+            const double reach = radius[i] + radius[j];
             const double distance2 = dx * dx + dy * dy + dz * dz;
             if (distance2 >= reach * reach) {
                 shear = {}; // the spring of a broken contact is gone
@@ -98,14 +106,15 @@ void DemSimulation::computeForces()
             c.overlap = reach - distance;
             // Lever arms to the middle of the overlap: they add up to the centre distance, so
             // the pair conserves angular momentum.
-            const double armI = p.radius[i] - 0.5 * c.overlap, armJ = p.radius[j] - 0.5 * c.overlap;
-            const Vec3 wi = p.angularVelocity(i), wj = p.angularVelocity(j);
-            c.relativeVelocity = (p.velocity(i) - armI * cross(wi, c.normal)) - (p.velocity(j) + armJ * cross(wj, c.normal));
+            const double armI = radius[i] - 0.5 * c.overlap, armJ = radius[j] - 0.5 * c.overlap;
+            const Vec3 wi{wx[i], wy[i], wz[i]}, wj{wx[j], wy[j], wz[j]};
+            c.relativeVelocity = (Vec3{vx[i], vy[i], vz[i]} - armI * cross(wi, c.normal)) -
+                                 (Vec3{vx[j], vy[j], vz[j]} + armJ * cross(wj, c.normal));
             c.relativeAngularVelocity = wi - wj;
-            c.effectiveRadius = reducedValue(p.radius[i], p.radius[j]);
-            c.effectiveMass = reducedValue(p.mass[i], p.mass[j]);
+            c.effectiveRadius = reducedValue(radius[i], radius[j]);
+            c.effectiveMass = reducedValue(mass[i], mass[j]);
             const ContactResponse r =
-                hertzMindlin(damping, tangential, rolling, elasticity(p.material[i], p.material[j]), c, shear, dt);
+                hertzMindlin(damping, tangential, rolling, elasticity(material[i], material[j]), c, shear, dt);
             force = r.force;
             const Vec3 normalCrossTangential = cross(c.normal, r.tangentialForce);
             torqueI = -armI * normalCrossTangential + r.rollingTorque;
@@ -115,9 +124,9 @@ void DemSimulation::computeForces()
 
         // Wall contacts of particle i, added to its force and torque (writes only particle i).
         const auto wallContacts = [&](std::size_t i, Vec3& force, Vec3& torque, WallContactScratch& scratch) {
-            const Vec3 centre = p.position(i);
-            const double radius = p.radius[i];
-            const Vec3 velocity = p.velocity(i), omega = p.angularVelocity(i);
+            const Vec3 centre{x[i], y[i], z[i]};
+            const double r = radius[i];
+            const Vec3 velocity{vx[i], vy[i], vz[i]}, omega{wx[i], wy[i], wz[i]};
             const auto respond = [&](const Vec3& normal, double overlap, const Vec3& wallVelocity, int wallMaterial,
                                      Vec3& shear) {
                 ContactPoint c;
@@ -125,30 +134,36 @@ void DemSimulation::computeForces()
                 c.overlap = overlap;
                 // The contact point is on the wall surface; the wall is a sphere of infinite
                 // radius and infinite mass: R* = r, m* = m.
-                const double arm = std::max(radius - overlap, 0.0);
+                const double arm = std::max(r - overlap, 0.0);
                 c.relativeVelocity = velocity - arm * cross(omega, normal) - wallVelocity;
                 c.relativeAngularVelocity = omega;
-                c.effectiveRadius = radius;
-                c.effectiveMass = p.mass[i];
-                const ContactResponse r =
-                    hertzMindlin(damping, tangential, rolling, elasticity(p.material[i], wallMaterial), c, shear, dt);
-                force += r.force;
-                torque += -arm * cross(normal, r.tangentialForce) + r.rollingTorque;
-                return r.force;
+                c.effectiveRadius = r;
+                c.effectiveMass = mass[i];
+                const ContactResponse response =
+                    hertzMindlin(damping, tangential, rolling, elasticity(material[i], wallMaterial), c, shear, dt);
+                force += response.force;
+                torque += -arm * cross(normal, response.tangentialForce) + response.rollingTorque;
+                return response.force;
             };
+            // One bit per plane marks a live spring, so that particles away from the planes touch
+            // no spring memory at all.
+            std::uint32_t& touching = planeTouching_[i];
             for (std::size_t w = 0; w < planes_.size(); ++w) {
                 const PlaneWall& plane = planes_[w];
-                Vec3& shear = planeShear_[w][i];
+                const std::uint32_t bit = std::uint32_t{1} << w;
                 const double gap = plane.signedDistance(centre);
-                if (gap >= radius) {
-                    if (shear.x != 0.0 || shear.y != 0.0 || shear.z != 0.0) // write only when needed
-                        shear = {};
+                if (gap >= r) {
+                    if (touching & bit) {
+                        planeShear_[w][i] = {};
+                        touching &= ~bit;
+                    }
                     continue;
                 }
-                respond(plane.normal, radius - gap, plane.velocity, plane.material, shear);
+                touching |= bit;
+                respond(plane.normal, r - gap, plane.velocity, plane.material, planeShear_[w][i]);
             }
             for (auto& mesh : meshes_) {
-                mesh.wall.updateContacts(i, centre, radius, scratch);
+                mesh.wall.updateContacts(i, centre, r, scratch);
                 for (auto& contact : mesh.wall.contactsOf(i))
                     contact.force = respond(contact.normal, contact.overlap, mesh.wall.velocityAt(contact),
                                             mesh.wall.material(), contact.shear);

@@ -92,6 +92,7 @@ private:
     NeighbourList neighbours_;
     std::vector<PlaneWall> planes_;
     std::vector<std::vector<Vec3>> planeShear_; // [plane][particle]
+    std::vector<std::uint32_t> planeTouching_;  // bit w: particle touches plane w
     std::vector<MeshWall> meshes_;
     std::optional<RadiusGrowth> growth_;
     // Per-pair results of the deterministic mode.

@@ -30,18 +30,17 @@ const char* const paperDict = "L 0.048; elementSize 0.004;\n";
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
+// Each test meshes its own case, named after the test: ctest runs tests in parallel processes.
 class TipAndVolume : public ::testing::Test {
 protected:
-    static void SetUpTestSuite()
+    void SetUp() override
     {
-        caseDir_ = makeMeshedCase("tipAndVolume", paperDict);
+        caseDir_ = makeMeshedCase(std::string("tipAndVolume_") + ::testing::UnitTest::GetInstance()->current_test_info()->name(), paperDict);
         reference_ = readReferenceMesh(caseDir_);
     }
-    static std::filesystem::path caseDir_;
-    static mesh::HexMesh reference_;
+    std::filesystem::path caseDir_;
+    mesh::HexMesh reference_;
 };
-std::filesystem::path TipAndVolume::caseDir_;
-mesh::HexMesh TipAndVolume::reference_;
 
 TEST_F(TipAndVolume, RigidRotationAndTranslationGiveExactTipAndAngle)
 {

@@ -1,5 +1,6 @@
 // plotCase end to end: a finger bending over time (a constant-curvature bend growing to 90
-// degrees, with a uniform 10% shrinkage about the fixed end's centre), then tipDisplacement,
+// degrees, with a uniform 10% shrinkage about the fixed end's centre; particles at the last
+// time), then tipDisplacement,
 // chamberVolume and plotCase. Checks that each PNG exists, is non-empty and is a PNG (its 8-byte
 // signature). What the pictures show was checked by eye when this test was written (see
 // docs/postProcessing.md); the case is left in the temporary directory for a look.
@@ -30,15 +31,29 @@ TEST(PlotCase, WritesNonEmptyPngsOfABendingFinger)
 {
     const auto dir = makeMeshedCase("plotCase", "L 0.048; elementSize 0.004;\n");
     const auto reference = readReferenceMesh(dir);
-    for (int step = 0; step <= 5; ++step) {
-        const double tau = step / 5.0, angle = tau * std::numbers::pi / 2, shrink = 1 - 0.1 * tau;
-        const std::string time = step == 0 ? "0" : step == 5 ? "1" : "0." + std::to_string(2 * step);
-        writeMovedMembrane(dir, time, reference, [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    const auto motionAt = [](double tau) {
+        const double angle = tau * std::numbers::pi / 2, shrink = 1 - 0.1 * tau;
+        return [=](const Eigen::Vector3d& p) -> Eigen::Vector3d {
             const Eigen::Vector3d q = Eigen::Vector3d(W / 2, b / 2, 0) + shrink * (p - Eigen::Vector3d(W / 2, b / 2, 0));
             if (angle == 0) return q;
             const double kappa = angle / (shrink * L), e = q.x() - W / 2, s = -q.z(), r = 1 / kappa - e;
             return {W / 2 + 1 / kappa - r * std::cos(kappa * s), q.y(), -r * std::sin(kappa * s)};
-        });
+        };
+    };
+    for (int step = 0; step <= 5; ++step) {
+        const std::string time = step == 0 ? "0" : step == 5 ? "1" : "0." + std::to_string(2 * step);
+        writeMovedMembrane(dir, time, reference, motionAt(step / 5.0));
+    }
+    // Particles at the last time: a grid of 2 mm spheres in each cavity, moved with the membrane.
+    {
+        std::ofstream particles(dir / "1" / "particles");
+        particles << "# softgrain particles 1\n# columns: chamber material radius[m] mass[kg] x y z[m] vx vy vz[m/s] wx wy wz[rad/s]\n100\n";
+        for (int chamber = 1; chamber <= 2; ++chamber)
+            for (int i = 0; i < 5; ++i)
+                for (int k = 0; k < 10; ++k) {
+                    const Eigen::Vector3d p = motionAt(1.0)({0.004 + 0.022 * (chamber - 1) + 0.004 * i, b / 2, -0.006 - 0.004 * k});
+                    particles << chamber << " 0 0.0018 3e-5 " << p.x() << ' ' << p.y() << ' ' << p.z() << " 0 0 0 0 0 0\n";
+                }
     }
     for (const char* exe : {TIP_DISPLACEMENT_EXE, CHAMBER_VOLUME_EXE}) {
         const auto run = runApplication(exe, dir);
@@ -46,7 +61,7 @@ TEST(PlotCase, WritesNonEmptyPngsOfABendingFinger)
     }
     const auto run = runApplication(PLOT_CASE_EXE, dir);
     ASSERT_EQ(run.exitCode, 0) << run.log;
-    for (const char* name : {"tipTrajectory.png", "bendingAngle.png", "fingerShape.png", "volumeRatio.png"}) {
+    for (const char* name : {"tipTrajectory.png", "bendingAngle.png", "fingerShape.png", "volumeRatio.png", "fingerImage.png"}) {
         const auto png = dir / "postProcessing" / "plotCase" / "0" / name;
         ASSERT_TRUE(std::filesystem::exists(png)) << png << '\n' << run.log;
         EXPECT_GT(std::filesystem::file_size(png), 1000u) << png;

@@ -8,16 +8,21 @@
 //       bendingAngle.png    phi_max and phi_tip against time, deg
 //       fingerShape.png     the axis (x, z) at the last time beside the reference, mm
 //       volumeRatio.png     J per chamber against time (when chamberVolume has run)
+//       fingerImage.png     side view (x-z) of the deformed membrane at the case's latest time
+//                           with a membrane file: its side-wall grid, the cavity outlines and the
+//                           particles of that time as circles coloured by chamber
 //       plots.gp            the gnuplot script that made them (edit and rerun: gnuplot plots.gp)
 //     Uses gnuplot's `png` terminal (libgd), which Debian's gnuplot-nox has; each PNG is written
 //     under a temporary name and renamed into place. Existing plots are kept unless -overwrite.
 //
 // Usage
 //     plotCase [-case DIR] [-startTime NAME] [-gnuplot PATH] [-overwrite]
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -27,7 +32,10 @@
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
+#include "io/StateFiles.hpp"
+#include "mesh/MshReader.hpp"
 #include "postProcessing/ResultTable.hpp"
+#include "postProcessing/SideView.hpp"
 
 using namespace softgrain;
 using namespace softgrain::postProcessing;
@@ -67,11 +75,52 @@ std::string column(const ParsedTable& table, const fs::path& file, const std::st
 
 std::string singleQuoted(const fs::path& p) { return join({"'", p.string(), "'"}); }
 
+// The case's latest time directory that holds a membrane file, if any.
+std::optional<core::TimeDirectory> latestMembraneTime(const core::Case& theCase)
+{
+    const auto times = theCase.times();
+    for (auto t = times.rbegin(); t != times.rend(); ++t)
+        if (fs::exists(theCase.time(t->name) / "membrane")) return *t;
+    return std::nullopt;
+}
+
+// Writes the side-view data files and returns the gnuplot lines of the finger image.
+std::string fingerImage(const core::Case& theCase, const core::TimeDirectory& time, const fs::path& directory, const fs::path& output)
+{
+    const auto meshFile = theCase.constant("membrane.msh");
+    const auto mesh = mesh::readMsh(meshFile);
+    const auto state = io::readMembrane(theCase.time(time.name) / "membrane", mesh.nodes.size());
+    std::string plot = join({"set output ", singleQuoted(output), "\nset title 'Finger at time ", time.name,
+                             " (side view, looking along +y)'\nset xlabel 'x [mm]'\nset ylabel 'z [mm]'\nset size ratio -1\n",
+                             "set key bottom left box opaque\nset style fill transparent solid 0.5 noborder\nplot "});
+    const auto outer = directory / "fingerImage.outer", chambers = directory / "fingerImage.chambers";
+    core::writeFileAtomically(outer, sideViewEdges(mesh, state.position, "outer"));
+    std::string cavityEdges;
+    for (const char* group : {"chamber1", "chamber2"}) cavityEdges += sideViewEdges(mesh, state.position, group);
+    core::writeFileAtomically(chambers, cavityEdges);
+    // Particles first, so that the membrane's lines stay visible on top of them.
+    const auto particleFile = theCase.time(time.name) / "particles";
+    if (fs::exists(particleFile)) {
+        const auto particles = io::readParticles(particleFile, std::numeric_limits<std::size_t>::max());
+        const auto data = directory / "fingerImage.particles";
+        core::writeFileAtomically(data, sideViewParticles(particles));
+        for (const auto& [chamber, colour] : {std::pair{1, "royalblue"}, std::pair{2, "orange-red"}, std::pair{0, "dark-green"}}) {
+            if (std::find(particles.chamber.begin(), particles.chamber.end(), chamber) == particles.chamber.end()) continue;
+            plot += join({singleQuoted(data), " using (1e3*$1):($4==", std::to_string(chamber), " ? 1e3*$2 : 1/0):(1e3*$3) with circles lc rgb '",
+                          colour, "' title 'particles, chamber ", std::to_string(chamber), "', "});
+        }
+        std::printf("Finger image: time %s, %zu particles\n", time.name.c_str(), particles.size());
+    }
+    plot += join({singleQuoted(outer), " using (1e3*$1):(1e3*$2) with lines lc rgb 'gray60' title 'membrane', ", singleQuoted(chambers),
+                  " using (1e3*$1):(1e3*$2) with lines lw 2 lc rgb 'black' title 'cavities'"});
+    return join({plot, "\nset size noratio\n"});
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
-    const core::AppInfo info{"plotCase", "PNG plots (gnuplot, headless) of the tip trajectory, bending angle, finger shape and volume ratio.",
+    const core::AppInfo info{"plotCase", "PNG plots (gnuplot, headless): tip trajectory, bending angle, finger shape, volume ratio, side view with particles.",
                              {{"startTime", "NAME", "which postProcessing/<utility>/<startTime> results to plot (default: the earliest)"},
                               {"gnuplot", "PATH", "the gnuplot executable (default: gnuplot on PATH)"},
                               {"overwrite", "", "replace existing plots"}},
@@ -90,6 +139,9 @@ int main(int argc, char* argv[])
         std::vector<std::string> pictures{"tipTrajectory.png", "bendingAngle.png", "fingerShape.png"};
         if (haveVolumes) pictures.push_back("volumeRatio.png");
         else std::printf("No %s: skipping the volume ratio plot (run chamberVolume)\n", volumeFile.string().c_str());
+        const auto imageTime = latestMembraneTime(theCase);
+        if (imageTime) pictures.push_back("fingerImage.png");
+        else std::printf("No time directory with a membrane file: skipping the finger image\n");
         const auto directory = resultDirectory(theCase, "plotCase", startTime, pictures, args.found("overwrite"));
         fs::create_directories(directory);
         const auto temporary = [&](const std::string& name) { return directory / join({".", name, ".tmp"}); };
@@ -125,6 +177,7 @@ int main(int argc, char* argv[])
             }
             script += "\n";
         }
+        if (imageTime) script += fingerImage(theCase, *imageTime, directory, temporary("fingerImage.png"));
         script += "unset output\n";
         const auto scriptFile = directory / "plots.gp";
         core::writeFileAtomically(scriptFile, script);

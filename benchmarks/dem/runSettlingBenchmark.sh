@@ -6,10 +6,12 @@
 # Scene: 20,736 spheres of 4 mm (the paper's particle material), Hertz-Mindlin with restitution
 # 0.5 and friction 0.5, dt = 1e-6 s, in a 0.2 m x 0.2 m box (four side walls and a floor) under
 # gravity. Both codes start from the same jittered cubic lattice (settlingScene.py) and settle it
-# themselves (SETTLE_STEPS steps on 2 threads / 2 MPI ranks); then each code is timed on its own
-# settled bed (WARMUP untimed steps after reading it back, then STEPS timed steps) on 1 and on 2
-# threads / ranks. Printed: particle-steps per second per core, the ratio, the 2-thread speed-up
-# and both solid fractions of the bed's core.
+# themselves on 2 threads / 2 MPI ranks, in three stages that each restart from the previous
+# positions at rest (a crude quench that shortens the settling): STAGE_A steps under 4 g, then
+# STAGE_B and STAGE_C steps under 1 g. Then each code is timed on its own settled bed (WARMUP
+# untimed steps after reading it back, then STEPS timed steps) on 1 and on 2 threads / ranks, the
+# faster of two runs counting (the machine may be shared). Printed: particle-steps per second per
+# core, the ratio, the 2-thread speed-up and both solid fractions of the bed's core.
 # Needs: apt-get install -y --no-install-recommends liggghts (recommended packages would remove
 # libvtk9-dev), python3, and a configured build (it builds demSettlingBenchmark in build-dem).
 set -euo pipefail
@@ -17,9 +19,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${BUILD_DIR:-$root/build-dem}
 work=${1:-$build/benchmarks/settling}
-settleSteps=${SETTLE_STEPS:-40000}
-warmup=${WARMUP:-500}
-steps=${STEPS:-2000}
+stageA=${STAGE_A:-12000}
+stageB=${STAGE_B:-12000}
+stageC=${STAGE_C:-8000}
+warmup=${WARMUP:-300}
+steps=${STEPS:-1500}
 mkdir -p "$work"
 cd "$work"
 
@@ -30,32 +34,44 @@ driver=$build/benchmarks/demSettlingBenchmark
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 input=$here/settling.liggghts.in
 
-liggghtsRun() { # ranks data warmup steps dump log
+liggghtsRun() { # ranks data warmup steps dump log gravity
     local ranks=$1
     local split="-var px 1 -var py 1"
     [ "$ranks" -eq 2 ] && split="-var px 2 -var py 1" # split the wide bed across x
     mpirun --bind-to none -np "$ranks" liggghts $split -var data "$2" -var warmup "$3" -var steps "$4" \
-        -var dump "$5" -in "$input" -log "$6" -screen none
+        -var dump "$5" -var g "$7" -in "$input" -log "$6" -screen none
 }
 loopTime() { grep "Loop time" "$1" | sed -n 2p | awk '{print $4}'; } # the timed run is the second
+faster() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
 
 echo "== initial lattice"
 python3 "$here/settlingScene.py" lattice initial.data
-echo "== settling $settleSteps steps in each code (2 threads / 2 ranks)"
-OMP_NUM_THREADS=2 "$driver" initial.data "$settleSteps" --write settled_softgrain.data | tee settle_softgrain.txt
-liggghtsRun 2 initial.data 0 "$settleSteps" settled_liggghts.dump log.settle_liggghts
+echo "== settling in each code (2 threads / 2 ranks): $stageA steps at 4 g, $stageB + $stageC at 1 g"
+OMP_NUM_THREADS=2 "$driver" initial.data "$stageA" --gravity 39.24 --write stageA_softgrain.data
+OMP_NUM_THREADS=2 "$driver" stageA_softgrain.data "$stageB" --write stageB_softgrain.data
+OMP_NUM_THREADS=2 "$driver" stageB_softgrain.data "$stageC" --write settled_softgrain.data | tee settle_softgrain.txt
+liggghtsRun 2 initial.data 0 "$stageA" stageA_liggghts.dump log.stageA_liggghts 39.24
+python3 "$here/settlingScene.py" dumpToData stageA_liggghts.dump stageA_liggghts.data
+liggghtsRun 2 stageA_liggghts.data 0 "$stageB" stageB_liggghts.dump log.stageB_liggghts 9.81
+python3 "$here/settlingScene.py" dumpToData stageB_liggghts.dump stageB_liggghts.data
+liggghtsRun 2 stageB_liggghts.data 0 "$stageC" settled_liggghts.dump log.stageC_liggghts 9.81
 python3 "$here/settlingScene.py" dumpToData settled_liggghts.dump settled_liggghts.data
 
-echo "== timing $steps steps of each settled bed"
+echo "== timing $steps steps of each settled bed, best of two runs"
 for threads in 1 2; do
-    OMP_NUM_THREADS=$threads "$driver" settled_softgrain.data "$steps" --warmup "$warmup" \
-        --write final_softgrain.data | tee time_softgrain_$threads.txt
-    liggghtsRun "$threads" settled_liggghts.data "$warmup" "$steps" final_liggghts.dump log.time_liggghts_$threads
-    echo "LIGGGHTS ranks $threads loop time $(loopTime log.time_liggghts_$threads) s"
+    for run in 1 2; do
+        OMP_NUM_THREADS=$threads "$driver" settled_softgrain.data "$steps" --warmup "$warmup" \
+            --write final_softgrain.data | tee time_softgrain_${threads}_$run.txt
+        liggghtsRun "$threads" settled_liggghts.data "$warmup" "$steps" final_liggghts.dump \
+            log.time_liggghts_${threads}_$run 9.81
+        echo "LIGGGHTS ranks $threads loop time $(loopTime log.time_liggghts_${threads}_$run) s"
+    done
 done
+lig1=$(faster "$(loopTime log.time_liggghts_1_1)" "$(loopTime log.time_liggghts_1_2)")
+lig2=$(faster "$(loopTime log.time_liggghts_2_1)" "$(loopTime log.time_liggghts_2_2)")
 
 n=$(awk '/atoms/{print $1; exit}' initial.data)
-python3 - "$n" "$steps" "$(loopTime log.time_liggghts_1)" "$(loopTime log.time_liggghts_2)" \
+python3 - "$n" "$steps" "$lig1" "$lig2" \
     "$(python3 "$here/settlingScene.py" fraction final_softgrain.data)" \
     "$(python3 "$here/settlingScene.py" fraction final_liggghts.dump)" <<'PY'
 import sys, re
@@ -63,9 +79,10 @@ n, steps = int(sys.argv[1]), int(sys.argv[2])
 lig1, lig2 = float(sys.argv[3]), float(sys.argv[4])
 phiSg, topSg = map(float, sys.argv[5].split())
 phiLig, topLig = map(float, sys.argv[6].split())
-def rate(path):
-    return float(re.search(r"particleStepsPerSecond (\S+)", open(path).read()).group(1))
-sg1, sg2 = rate("time_softgrain_1.txt"), rate("time_softgrain_2.txt")
+def rate(threads):
+    return max(float(re.search(r"particleStepsPerSecond (\S+)", open("time_softgrain_%d_%d.txt" % (threads, run)).read()).group(1))
+               for run in (1, 2))
+sg1, sg2 = rate(1), rate(2)
 li1, li2 = n * steps / lig1, n * steps / lig2
 print()
 print("%-24s %14s %14s" % ("", "softgrain", "LIGGGHTS"))

@@ -1,0 +1,106 @@
+#include "PackingRequest.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace softgrain::packing {
+
+double DiameterDistribution::meanVolume() const
+{
+    // E[pi d^3 / 6] for d uniform in [a, b]: pi/6 (b^4 - a^4) / (4 (b - a)).
+    const double a = smallest, b = largest;
+    if (b - a < 1e-15 * b)
+        return std::numbers::pi / 6.0 * a * a * a;
+    return std::numbers::pi / 6.0 * (b * b * b * b - a * a * a * a) / (4.0 * (b - a));
+}
+
+namespace {
+
+ChamberRequest readChamber(const core::Dictionary& d, const std::string& name, const dem::MaterialTable& materials)
+{
+    ChamberRequest c;
+    c.name = name;
+    c.chamberId = std::stoi(name.substr(std::string("chamber").size()));
+    std::vector<std::string> materialNames;
+    for (const auto& m : materials)
+        materialNames.push_back(m.name);
+    const std::string material = d.getChoiceOrDefault("material", materialNames, materialNames.front());
+    for (std::size_t m = 0; m < materials.size(); ++m)
+        if (materials[m].name == material)
+            c.material = static_cast<int>(m);
+
+    const bool single = d.found("diameter"), distribution = d.found("diameterDistribution");
+    if (single == distribution)
+        throw d.error("diameter", "give exactly one of 'diameter' or 'diameterDistribution { type uniform; min; max; }'");
+    if (single) {
+        c.diameter.smallest = c.diameter.largest = d.getPositive("diameter");
+    } else {
+        const auto& dist = d.subDict("diameterDistribution");
+        static const std::vector<std::string> types{"uniform"};
+        (void)dist.getChoice("type", types);
+        c.diameter.smallest = dist.getPositive("min");
+        c.diameter.largest = dist.getPositive("max");
+        if (c.diameter.largest < c.diameter.smallest)
+            throw dist.error("max", "expected max >= min");
+    }
+
+    const bool byCount = d.found("count"), byFraction = d.found("solidFraction");
+    if (byCount == byFraction)
+        throw d.error("count", "give exactly one of 'count' or 'solidFraction'");
+    if (byCount) {
+        const int n = d.get<int>("count");
+        if (n <= 0)
+            throw d.error("count", "expected a positive particle count");
+        c.count = static_cast<std::size_t>(n);
+    } else {
+        const double phi = d.getInRange("solidFraction", 0.0, 1.0, true, false);
+        if (phi > randomClosePacking)
+            throw d.error("solidFraction", "a solid fraction of " + std::to_string(phi) +
+                                               " is above random close packing (" + std::to_string(randomClosePacking) +
+                                               "): no random packing of spheres reaches it");
+        c.solidFraction = phi;
+    }
+    const int seed = d.getOrDefault<int>("seed", 1);
+    if (seed < 0)
+        throw d.error("seed", "expected a seed >= 0");
+    c.seed = static_cast<std::uint64_t>(seed);
+    return c;
+}
+
+} // namespace
+
+PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::MaterialTable& materials)
+{
+    PackingRequest r;
+    for (const auto& keyword : dict.keywords()) {
+        if (keyword.rfind("chamber", 0) != 0)
+            continue;
+        const std::string number = keyword.substr(std::string("chamber").size());
+        if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos || !dict.isDict(keyword))
+            throw dict.error(keyword, "expected a sub-dictionary named chamber<N> (chamber1, chamber2, ...)");
+        r.chambers.push_back(readChamber(dict.subDict(keyword), keyword, materials));
+    }
+    if (r.chambers.empty())
+        throw dict.error("chamber1", "expected at least one chamber<N> sub-dictionary");
+
+    const auto& s = dict.subDict("settling");
+    static const std::vector<std::string> modes{"compression", "gravity"};
+    r.settling.mode = s.getChoice("mode", modes) == "gravity" ? SettlingMode::gravity : SettlingMode::compression;
+    if (r.settling.mode == SettlingMode::gravity) {
+        const Eigen::Vector3d g = s.get<Eigen::Vector3d>("gravity");
+        r.settling.gravity = {g.x(), g.y(), g.z()};
+    } else {
+        r.settling.gravity = {};
+    }
+    r.settling.insertionSolidFraction =
+        s.getInRange("insertionSolidFraction", 0.0, 0.35, true, false);
+    r.settling.growthTime = s.getPositive("growthTime");
+    r.settling.kineticEnergyPerParticle = s.getPositive("kineticEnergyPerParticle");
+    r.settling.maxTime = s.getPositive("maxTime");
+    r.settling.timeStepFraction = s.getInRange("timeStepFraction", 0.0, 0.5, true, false);
+    if (r.settling.maxTime <= r.settling.growthTime)
+        throw s.error("maxTime", "expected maxTime > growthTime");
+    return r;
+}
+
+} // namespace softgrain::packing

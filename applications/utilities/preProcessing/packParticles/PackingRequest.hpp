@@ -1,0 +1,53 @@
+#pragma once
+// What system/packParticlesDict asks for, as plain values, checked before any work.
+#include "core/Dictionary.hpp"
+#include "dem/Material.hpp"
+#include "dem/Vec3.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace softgrain::packing {
+
+struct DiameterDistribution {
+    double smallest = 0.0; // m; equal to largest for a single size
+    double largest = 0.0;
+    [[nodiscard]] double meanVolume() const; // of a sphere with diameter uniform in [smallest, largest]
+};
+
+struct ChamberRequest {
+    std::string name;               // face group of constant/membrane.msh, e.g. chamber1
+    int chamberId = 0;              // the number in the name: what 0/particles calls it
+    int material = 0;               // index into the particle materials
+    DiameterDistribution diameter;
+    std::optional<std::size_t> count;
+    std::optional<double> solidFraction;
+    std::uint64_t seed = 1;
+};
+
+enum class SettlingMode { gravity, compression };
+
+struct SettlingRequest {
+    SettlingMode mode = SettlingMode::gravity;
+    dem::Vec3 gravity{0.0, 0.0, -9.81};
+    double insertionSolidFraction = 0.25; // particles are inserted shrunk to this fraction, then grown
+    double growthTime = 0.02;             // s
+    double kineticEnergyPerParticle = 1e-11; // J: settled below this mean
+    double maxTime = 0.5;                 // s of settling before giving up
+    double timeStepFraction = 0.2;        // of the Rayleigh step
+};
+
+struct PackingRequest {
+    std::vector<ChamberRequest> chambers;
+    SettlingRequest settling;
+};
+
+// Highest solid fraction a random packing of spheres reaches (random close packing).
+inline constexpr double randomClosePacking = 0.64;
+
+// Reads and checks the dictionary; chamber sub-dictionaries are those named chamber<N>.
+PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::MaterialTable& materials);
+
+} // namespace softgrain::packing

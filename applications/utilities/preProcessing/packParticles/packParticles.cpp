@@ -1,0 +1,95 @@
+// packParticles: fills the chambers of the finger with particles.
+//
+// Description
+//     Reads system/packParticlesDict (per chamber: material, diameter or diameterDistribution,
+//     count or solidFraction, seed; and how to settle), the particle materials of
+//     constant/materialProperties, the contact model of constant/contactProperties and the
+//     cavity surfaces (face groups chamber1, chamber2, ...) of constant/membrane.msh. Every
+//     request is checked before any work: a solid fraction above random close packing, particles
+//     wider than the cavity or a count that does not fit fail at once.
+//     Then: 1. random insertion without overlap at a reduced size; 2. DEM inside the fixed cavity
+//     walls while the particles grow back to full size and settle (under gravity or by
+//     compression alone) until the mean kinetic energy falls below the threshold; 3. writes
+//     0/particles (docs/formats.md) and VTK/particles_0.vtp (radius and chamber as point data),
+//     and prints per chamber the count, solid fraction and largest overlap.
+//
+// Usage
+//     packParticles [-case DIR]
+#include "CavitySurface.hpp"
+#include "ContactSettings.hpp"
+#include "PackingRequest.hpp"
+#include "ParticlePacker.hpp"
+
+#include "core/Application.hpp"
+#include "core/Case.hpp"
+#include "core/Dictionary.hpp"
+#include "io/StateFiles.hpp"
+#include "io/VtkWriters.hpp"
+#include "mesh/MshReader.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+using namespace softgrain;
+
+int main(int argc, char* argv[])
+{
+    const core::AppInfo info{"packParticles", "Fills the chambers with settled particles from system/packParticlesDict.",
+                             {}, false};
+    return core::runApplication(argc, argv, info, [](const core::ArgList& args) {
+        const core::Case theCase(args.casePath());
+
+        // 1. Inputs, all checked before any work.
+        const auto materialDict = core::Dictionary::readFile(theCase.constant("materialProperties"));
+        const dem::MaterialTable materials = packing::readParticleMaterials(materialDict.subDict("particles"));
+        const auto contactDict = core::Dictionary::readFile(theCase.constant("contactProperties"));
+        const packing::ContactSettings contact = packing::readContactSettings(contactDict);
+        contactDict.checkAllRead();
+        const auto dictFile = theCase.system("packParticlesDict");
+        const auto dict = core::Dictionary::readFile(dictFile);
+        const packing::PackingRequest request = packing::readPackingRequest(dict, materials);
+        dict.checkAllRead();
+
+        const auto mshFile = theCase.constant("membrane.msh");
+        const mesh::HexMesh membrane = mesh::readMsh(mshFile);
+        std::vector<std::string> groups;
+        for (const auto& c : request.chambers)
+            groups.push_back(c.name);
+        mesh::requireFaceGroups(membrane, mshFile, groups);
+        std::vector<packing::CavitySurface> cavities;
+        for (const auto& c : request.chambers)
+            cavities.emplace_back(c.name, membrane.nodes, membrane.faceGroups.at(c.name).faces);
+        const auto counts = packing::plannedCounts(request, cavities, dict.where());
+        for (std::size_t c = 0; c < cavities.size(); ++c)
+            std::printf("%s: cavity volume %.4e m^3, %zu particles of diameter %g to %g m (%s %s)\n",
+                        cavities[c].name().c_str(), cavities[c].volume(), counts[c],
+                        request.chambers[c].diameter.smallest, request.chambers[c].diameter.largest,
+                        materials[static_cast<std::size_t>(request.chambers[c].material)].name.c_str(),
+                        request.chambers[c].count ? "by count" : "by solid fraction");
+
+        // 2. Insert and settle.
+        const auto result = packing::packParticles(request, cavities, counts, materials, contact.model);
+        if (result.settled)
+            std::printf("Settled after %.4f s: mean kinetic energy %.3e J per particle\n", result.settlingTime,
+                        result.meanKineticEnergy);
+        else
+            std::printf("Warning: not settled after maxTime %.4f s: mean kinetic energy %.3e J per particle is above "
+                        "the threshold %.3e J; writing the state reached (raise maxTime to settle further)\n",
+                        result.settlingTime, result.meanKineticEnergy, request.settling.kineticEnergyPerParticle);
+        for (const auto& c : result.chambers)
+            std::printf("%s: %zu particles, solid fraction %.4f, largest overlap %.3e of a radius\n", c.name.c_str(),
+                        c.count, c.solidFraction, c.largestOverlapRatio);
+
+        // 3. Write 0/particles and VTK/particles_0.vtp; other files in 0/ are left alone.
+        std::filesystem::create_directories(theCase.time("0"));
+        io::writeParticles(theCase.time("0") / "particles", result.particles);
+        std::filesystem::create_directories(theCase.root() / "VTK");
+        const dem::ParticleData& p = result.particles;
+        std::vector<io::DataArray> pointData{{"radius", 1, p.radius},
+                                             {"chamber", 1, std::vector<double>(p.chamber.begin(), p.chamber.end())}};
+        io::writeParticlesVtp(theCase.root() / "VTK" / "particles_0.vtp", p.x, p.y, p.z, pointData);
+        std::printf("Wrote %s and %s\n", (theCase.time("0") / "particles").c_str(),
+                    (theCase.root() / "VTK" / "particles_0.vtp").c_str());
+        return 0;
+    });
+}

@@ -13,12 +13,26 @@
 
 namespace softgrain::fem {
 
+// Modes 0..3 of the hourglass vectors: xi*eta, eta*zeta, zeta*xi, xi*eta*zeta. The bending pairs
+// {component, mode, component, mode} whose normal strains are linear in the same coordinate:
+// eta: (x, xi*eta) and (z, eta*zeta); xi: (y, xi*eta) and (z, zeta*xi); zeta: (x, zeta*xi) and
+// (y, eta*zeta).
+inline constexpr int kBendingPairs[3][4] = {{0, 0, 2, 1}, {1, 0, 2, 2}, {0, 2, 1, 1}};
+
 // Per element, reference configuration, one-point formulation.
 struct OnePointElement {
     Matrix38 gradient;              // uniform gradient b_a
     Matrix48 hourglassVectors;      // gamma_alpha
     Eigen::Matrix3d localAxes;      // orthonormal axes along the element's natural directions
-    Eigen::Matrix<double, 3, 4> hourglassStiffness;   // per local component i and mode alpha
+    // Uncoupled hourglass stiffness per local component i and mode alpha (twist and xi*eta*zeta
+    // modes; zero for the paired bending modes below).
+    Eigen::Matrix<double, 3, 4> hourglassStiffness;
+    // Bending modes come in pairs whose normal strains share one linear pattern (e.g. du_x/dx and
+    // du_z/dz both linear in eta); strain amplitude e = q * strainScale, and each pair's energy is
+    // (V/6) e^T D2 e with D2 the biaxial moduli E/(1-nu^2) [1 nu; nu 1] (the third normal stress,
+    // whose pattern the element cannot represent, is free).
+    Eigen::Matrix<double, 3, 4> strainScale;
+    double pairDiagonal, pairOffDiagonal;   // V/3 * D2 entries, times the hourglass coefficient
     double volume;
     double viscousFactor;           // rho c V^(2/3) coefficient (viscous hourglass control)
 };
@@ -105,9 +119,18 @@ inline ElementResponse evaluateOnePoint(const OnePointElement& el, const Materia
         const Eigen::Matrix3d toLocal = el.localAxes.transpose() * R.transpose();
         // q = gamma . (local displacement); gamma . X = 0 (X is a linear field), so only x enters.
         const Eigen::Matrix<double, 3, 4> q = toLocal * (x * el.hourglassVectors.transpose());
-        const Eigen::Matrix<double, 3, 4> kq = el.hourglassStiffness.cwiseProduct(q);
-        r.hourglassEnergy = 0.5 * kq.cwiseProduct(q).sum();
-        r.force.noalias() += toLocal.transpose() * (kq * el.hourglassVectors);
+        Eigen::Matrix<double, 3, 4> generalised = el.hourglassStiffness.cwiseProduct(q);   // dE/dq
+        r.hourglassEnergy = 0.5 * generalised.cwiseProduct(q).sum();
+        for (const auto& pair : kBendingPairs) {
+            const double e1 = q(pair[0], pair[1]) * el.strainScale(pair[0], pair[1]);
+            const double e2 = q(pair[2], pair[3]) * el.strainScale(pair[2], pair[3]);
+            const double s1 = el.pairDiagonal * e1 + el.pairOffDiagonal * e2;
+            const double s2 = el.pairOffDiagonal * e1 + el.pairDiagonal * e2;
+            r.hourglassEnergy += 0.5 * (s1 * e1 + s2 * e2);
+            generalised(pair[0], pair[1]) += s1 * el.strainScale(pair[0], pair[1]);
+            generalised(pair[2], pair[3]) += s2 * el.strainScale(pair[2], pair[3]);
+        }
+        r.force.noalias() += toLocal.transpose() * (generalised * el.hourglassVectors);
     } else {
         // Viscous: velocities of linear fields (rigid rotation included) are orthogonal to gamma.
         const Eigen::Matrix<double, 3, 4> qdot = v * el.hourglassVectors.transpose();

@@ -111,6 +111,7 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
     state_.position = fromCoordinates(mesh_.nodes);
     state_.velocity = NodalVectors(nNodes);
     state_.previousExternalForce = NodalVectors(nNodes);
+    state_.previousInternalForce = NodalVectors(nNodes);
     state_.elementRotation.assign(nElements, Eigen::Quaterniond::Identity());
     state_.eigenstrainSensitivity.assign(nElements, 0.0);
     state_.previousEigenstrain.assign(nElements, 0.0);
@@ -118,6 +119,11 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
     couplingForce_ = NodalVectors(nNodes);
     externalForce_ = NodalVectors(nNodes);
     results_.resize(nElements);
+}
+
+double ExplicitSolver::dampingCoefficient() const
+{
+    return options_.massDamping + (options_.adaptiveDamping ? state_.adaptiveDamping : 0.0);
 }
 
 int ExplicitSolver::threadCount() const { return options_.threads > 0 ? options_.threads : omp_get_max_threads(); }
@@ -367,7 +373,7 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
 {
     kineticAtStep = 0;
     double kinetic = 0;
-    const double alpha = options_.massDamping;
+    const double alpha = dampingCoefficient();
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const TiedBody& body = bodies_[b];
         RigidBodyState& s = state_.rigidBodies[b];
@@ -389,6 +395,20 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
         s.centre += dt * s.velocity;
         s.rotation = rotationFromVector(dt * s.angularVelocity) * s.rotation;
         kinetic += 0.5 * body.mass * s.velocity.squaredNorm() + 0.5 * s.angularVelocity.dot(inertiaWorld * s.angularVelocity);
+    }
+    return kinetic;
+}
+
+double ExplicitSolver::bodyKineticStoppable(const std::vector<RigidBodyState>& atStart) const
+{
+    // 1/2 v_(n-1/2) M v_(n+1/2) of the rigid bodies (state_ holds the new half-step velocities).
+    double kinetic = 0;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const RigidBodyState& before = atStart[b];
+        const RigidBodyState& after = state_.rigidBodies[b];
+        const Eigen::Matrix3d inertiaWorld = before.rotation * bodies_[b].inertia * before.rotation.transpose();
+        kinetic += 0.5 * bodies_[b].mass * before.velocity.dot(after.velocity) +
+                   0.5 * before.angularVelocity.dot(inertiaWorld * after.angularVelocity);
     }
     return kinetic;
 }
@@ -418,7 +438,7 @@ void ExplicitSolver::step(double dt)
     const NodalVectors& fint = internalForce_;
     NodalVectors& fext = externalForce_;
     const NodalVectors& fprev = state_.previousExternalForce;
-    const double alpha = options_.massDamping;
+    const double alpha = dampingCoefficient();
     const double damp = 0.5 * alpha * dtAverage;
 
     // 2. Work of the external forces over [t_(n-1), t_n] (trapezoidal, with the reactions of the
@@ -441,10 +461,11 @@ void ExplicitSolver::step(double dt)
     // differences is exactly conserved for a linear system at any stable step (the product of the
     // half-step velocities is the integrator's own invariant), so a balance error means instability
     // or nonlinearity, not the high-frequency noise a sudden load excites near the limit.
-    const std::array<double, 5> workAndDamping = deterministicSum<5>(nNodes, threads, [&](std::size_t i) {
+    const NodalVectors& fintPrevious = state_.previousInternalForce;
+    const std::array<double, 8> workAndDamping = deterministicSum<8>(nNodes, threads, [&](std::size_t i) {
         const Eigen::Vector3d old = v[i];
         const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
-        if (bodyOfNode_[i] >= 0) return std::array<double, 5>{work, 0.0, 0.0, 0.0, 0.0};
+        if (bodyOfNode_[i] >= 0) return std::array<double, 8>{work, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
         const double m = mass_[i];
         Eigen::Vector3d residual = fext[i] - fint[i];
         Eigen::Vector3d applied = fext[i];
@@ -458,10 +479,21 @@ void ExplicitSolver::step(double dt)
         const Eigen::Vector3d mid = first ? old : 0.5 * (old + updated);
         // At the first step v_(-1/2) is the fictitious 2 v_0 - v_(1/2) of the half-step start.
         const Eigen::Vector3d before = first ? (2.0 * old - updated).eval() : old;
-        const double kinetic = 0.5 * m * before.dot(updated);
-        return std::array<double, 5>{work, alpha * m * mid.squaredNorm() * dtAverage, residual.squaredNorm(),
-                                     applied.squaredNorm(), kinetic};
+        const Eigen::Vector3d products = 0.5 * m * before.cwiseProduct(updated);
+        double freeKinetic = 0;   // of the components kinetic damping may stop
+        for (int c = 0; c < 3; ++c)
+            if (!(constrained_[i] & (1u << c))) freeKinetic += products(c);
+        // Underwood's Rayleigh quotient of the last increment: dx.K dx ~ dx.(fint_n - fint_(n-1)).
+        const Eigen::Vector3d increment = dtPrevious * old;
+        const Eigen::Vector3d stiffnessTimesIncrement = fint[i] - fintPrevious[i];
+        return std::array<double, 8>{work, alpha * m * mid.squaredNorm() * dtAverage, residual.squaredNorm(),
+                                     applied.squaredNorm(), products.sum(), freeKinetic,
+                                     increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm()};
     });
+    // Adaptive dynamic relaxation: critical damping 2 omega of the mode the structure now moves in
+    // (late in a relaxation, the slowest one), used from the next step on.
+    if (options_.adaptiveDamping && workAndDamping[7] > 0 && workAndDamping[6] > 0)
+        state_.adaptiveDamping = 2.0 * std::sqrt(workAndDamping[6] / workAndDamping[7]);
     outOfBalance_ = std::sqrt(workAndDamping[2]);
     externalNorm_ = std::sqrt(workAndDamping[3]);
     for (std::size_t k = 0; k < constraints_.size(); ++k)
@@ -477,10 +509,15 @@ void ExplicitSolver::step(double dt)
 
     // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
     //    structure is near a static equilibrium; all free motion is stopped there.
-    double dissipated = workAndDamping[1];
-    if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic) {
-        // The motion stopped here carries the kinetic energy of t_n on the books.
-        dissipated += workAndDamping[4] + bodyKineticAtStep;
+    double dissipated = workAndDamping[1] + state_.pendingDissipation;
+    state_.pendingDissipation = 0;
+    // Stopping the motion changes the integrator's energy by minus the kinetic product
+    // 1/2 v_(n-1/2) M v_(n+1/2), which is negative when high modes dominate near the step limit:
+    // stop only when it removes energy, or the damping would pump the highest modes.
+    const double stoppable = workAndDamping[5] + bodyKineticStoppable(bodiesAtStart);
+    if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic && stoppable > 0) {
+        // The kinetic energy of t_n is still on the books at t_n; from t_(n+1) on it is dissipated.
+        state_.pendingDissipation = stoppable;
         kineticHalf = 0;
         for (std::size_t i = 0; i < nNodes; ++i) {
             if (bodyOfNode_[i] >= 0) continue;
@@ -535,6 +572,9 @@ void ExplicitSolver::step(double dt)
     kineticGrowth_ = std::abs(previousStepKinetic) > 0 ? std::abs(energy.kinetic / previousStepKinetic) : 0.0;
     if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
 
+    state_.previousInternalForce.x = fint.x;
+    state_.previousInternalForce.y = fint.y;
+    state_.previousInternalForce.z = fint.z;
     state_.previousExternalForce.x = fext.x;
     state_.previousExternalForce.y = fext.y;
     state_.previousExternalForce.z = fext.z;
@@ -563,7 +603,7 @@ double ExplicitSolver::elementTimeStepEstimate() const
     const double pWave = moduli_.pWave();
     const std::int64_t n = std::int64_t(mesh_.hexes.size());
     double smallest = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : smallest) num_threads(threadCount())
+#pragma omp parallel for reduction(min : smallest) num_threads(threadCount()) if (n >= kParallelThreshold)
     for (std::int64_t e = 0; e < n; ++e) {
         const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
         const double volume = uniformGradient(xe).volume;

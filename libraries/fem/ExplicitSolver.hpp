@@ -50,6 +50,9 @@ struct SolverOptions {
     double massScalingTargetStep = 0.0;      // > 0: add mass to elements whose critical step is below it
     double massDamping = 0.0;                // alpha [1/s]: damping force -alpha m v
     bool kineticDamping = false;             // dynamic relaxation: zero velocities at kinetic-energy peaks
+    // Dynamic relaxation by adaptive critical damping (Underwood 1983): mass damping 2 omega with
+    // omega^2 the Rayleigh quotient of the last displacement increment; added to massDamping.
+    bool adaptiveDamping = false;
     double energyBalanceTolerance = 0.05;    // relative balance error that stops the run
     double energyCheckFloor = 0.0;           // energies below this (J) are not checked; 0: automatic
     int threads = 0;                         // 0: OpenMP's default
@@ -60,12 +63,14 @@ struct SolverOptions {
 struct SolverState {
     double time = 0, previousStep = 0;
     std::int64_t stepCount = 0;
-    NodalVectors position, velocity, previousExternalForce;
+    NodalVectors position, velocity, previousExternalForce, previousInternalForce;
+    double adaptiveDamping = 0;   // current coefficient of adaptive dynamic relaxation, 1/s
     std::vector<Eigen::Quaterniond> elementRotation;
     std::vector<double> eigenstrainSensitivity, previousEigenstrain;   // per element, at t_(n-1)
     std::vector<RigidBodyState> rigidBodies;
     EnergyAccount energy;
     double previousKinetic = 0;
+    double pendingDissipation = 0;   // kinetic damping: stopped at t_n, booked at t_(n+1)
 };
 
 class ExplicitSolver {
@@ -135,6 +140,7 @@ public:
     void restoreState(const SolverState& state);
 
     const SolverOptions& options() const { return options_; }
+    double currentDampingCoefficient() const { return dampingCoefficient(); }
 
 private:
     struct Constraint {
@@ -172,9 +178,11 @@ private:
     void assembleExternalForces(double time);
     // Returns the kinetic energy at the half step; kineticAtStep gets it at t_n.
     double advanceRigidBodies(double dtAverage, double dt, bool first, double& kineticAtStep);
+    double bodyKineticStoppable(const std::vector<RigidBodyState>& atStart) const;
     void checkElements(double dt) const;
     void checkEnergy(double dt) const;
     int threadCount() const;
+    double dampingCoefficient() const;   // mass damping now in force, 1/s
 
     mesh::HexMesh mesh_;
     Material material_;

@@ -6,7 +6,7 @@
 # Scene: 20,736 spheres of 4 mm (the paper's particle material), Hertz-Mindlin with restitution
 # 0.5 and friction 0.5, dt = 1e-6 s, in a 0.2 m x 0.2 m box (four side walls and a floor) under
 # gravity. Both codes start from the same jittered cubic lattice (settlingScene.py) and settle it
-# themselves on 2 threads / 2 MPI ranks, in three stages that each restart from the previous
+# themselves on SETTLE_THREADS (2) threads / MPI ranks, in three stages that each restart from the previous
 # positions at rest (a crude quench that shortens the settling): STAGE_A steps under 4 g, then
 # STAGE_B and STAGE_C steps under 1 g. Then each code is timed on its own settled bed (WARMUP
 # untimed steps after reading it back, then STEPS timed steps) on 1 and on 2 threads / ranks, the
@@ -22,6 +22,7 @@ work=${1:-$build/benchmarks/settling}
 stageA=${STAGE_A:-12000}
 stageB=${STAGE_B:-12000}
 stageC=${STAGE_C:-8000}
+settleThreads=${SETTLE_THREADS:-2} # threads / ranks of the settling stages (1 on a busy machine)
 warmup=${WARMUP:-300}
 steps=${STEPS:-1500}
 mkdir -p "$work"
@@ -46,15 +47,15 @@ faster() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
 
 echo "== initial lattice"
 python3 "$here/settlingScene.py" lattice initial.data
-echo "== settling in each code (2 threads / 2 ranks): $stageA steps at 4 g, $stageB + $stageC at 1 g"
-OMP_NUM_THREADS=2 "$driver" initial.data "$stageA" --gravity 39.24 --write stageA_softgrain.data
-OMP_NUM_THREADS=2 "$driver" stageA_softgrain.data "$stageB" --write stageB_softgrain.data
-OMP_NUM_THREADS=2 "$driver" stageB_softgrain.data "$stageC" --write settled_softgrain.data | tee settle_softgrain.txt
-liggghtsRun 2 initial.data 0 "$stageA" stageA_liggghts.dump log.stageA_liggghts 39.24
+echo "== settling in each code ($settleThreads threads / ranks): $stageA steps at 4 g, $stageB + $stageC at 1 g"
+OMP_NUM_THREADS=$settleThreads "$driver" initial.data "$stageA" --gravity 39.24 --write stageA_softgrain.data
+OMP_NUM_THREADS=$settleThreads "$driver" stageA_softgrain.data "$stageB" --write stageB_softgrain.data
+OMP_NUM_THREADS=$settleThreads "$driver" stageB_softgrain.data "$stageC" --write settled_softgrain.data | tee settle_softgrain.txt
+liggghtsRun "$settleThreads" initial.data 0 "$stageA" stageA_liggghts.dump log.stageA_liggghts 39.24
 python3 "$here/settlingScene.py" dumpToData stageA_liggghts.dump stageA_liggghts.data
-liggghtsRun 2 stageA_liggghts.data 0 "$stageB" stageB_liggghts.dump log.stageB_liggghts 9.81
+liggghtsRun "$settleThreads" stageA_liggghts.data 0 "$stageB" stageB_liggghts.dump log.stageB_liggghts 9.81
 python3 "$here/settlingScene.py" dumpToData stageB_liggghts.dump stageB_liggghts.data
-liggghtsRun 2 stageB_liggghts.data 0 "$stageC" settled_liggghts.dump log.stageC_liggghts 9.81
+liggghtsRun "$settleThreads" stageB_liggghts.data 0 "$stageC" settled_liggghts.dump log.stageC_liggghts 9.81
 python3 "$here/settlingScene.py" dumpToData settled_liggghts.dump settled_liggghts.data
 
 echo "== timing $steps steps of each settled bed, best of two runs"

@@ -56,6 +56,10 @@ public:
     [[nodiscard]] double time() const { return time_; }
     void setTimeStep(double dt) { settings_.timeStep = dt; }
     void setGravity(const Vec3& g) { settings_.gravity = g; }
+    // Switches the contact law between steps (e.g. frictionless while packing, then frictional);
+    // tangential springs are kept.
+    void setContactModel(ContactModel model) { model_ = std::move(model); }
+    [[nodiscard]] const ContactModel& contactModel() const { return model_; }
 
     std::size_t addPlaneWall(const PlaneWall& wall);
     std::size_t addTriangulatedWall(TriangulatedWall wall, WallMotion motion = WallMotion::external);

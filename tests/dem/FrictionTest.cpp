@@ -114,6 +114,8 @@ TEST(Incline, BlockSticksBelowFrictionAngleAndSlidesAbove)
     EXPECT_LT(std::abs(stuck.travelled), 1e-9);
     const double tanTheta = 1.2 * f, theta = std::atan(tanTheta);
     const SlopeMotion sliding = onIncline(tanTheta, f, true);
+    std::printf("block: stuck creep %.2e m, sliding acceleration error %+.2e\n", stuck.travelled,
+                sliding.acceleration / (g * (std::sin(theta) - f * std::cos(theta))) - 1.0);
     EXPECT_NEAR(sliding.acceleration / (g * (std::sin(theta) - f * std::cos(theta))), 1.0, 0.01);
 }
 
@@ -123,12 +125,16 @@ TEST(Incline, SphereRollsWithoutSlipBelowSevenHalvesFrictionAndSlipsAbove)
     {
         const double theta = std::atan(0.8 * 3.5 * f);
         const SlopeMotion rolling = onIncline(std::tan(theta), f, false);
+        std::printf("sphere rolling: acceleration error %+.2e, slip velocity %.2e m/s\n",
+                    rolling.acceleration / (5.0 / 7.0 * g * std::sin(theta)) - 1.0, rolling.slipVelocity);
         EXPECT_NEAR(rolling.acceleration / (5.0 / 7.0 * g * std::sin(theta)), 1.0, 0.01);
         EXPECT_LT(std::abs(rolling.slipVelocity), 1e-3 * 5.0 / 7.0 * g * std::sin(theta) * 4e-3);
     }
     {
         const double theta = std::atan(1.3 * 3.5 * f);
         const SlopeMotion slipping = onIncline(std::tan(theta), f, false);
+        std::printf("sphere slipping: acceleration error %+.2e\n",
+                    slipping.acceleration / (g * (std::sin(theta) - f * std::cos(theta))) - 1.0);
         EXPECT_NEAR(slipping.acceleration / (g * (std::sin(theta) - f * std::cos(theta))), 1.0, 0.01);
     }
 }

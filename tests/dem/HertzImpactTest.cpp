@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 
 namespace softgrain::dem {
@@ -112,8 +113,8 @@ TEST_P(HertzImpact, SphereSphereContactTimeAndOverlapMatchHertz)
     const double deltaMax = theoryOverlap(0.5 * mass, 0.5 * radius, eStar, speed());
     EXPECT_NEAR(measured.contactTime / tc, 1.0, 0.01);
     EXPECT_NEAR(measured.largestOverlap / deltaMax, 1.0, 0.01);
-    RecordProperty("contactTimeError", std::to_string(measured.contactTime / tc - 1.0));
-    RecordProperty("overlapError", std::to_string(measured.largestOverlap / deltaMax - 1.0));
+    std::printf("sphere-sphere E %.3g Pa, v %.2g m/s: contact time error %+.2e, overlap error %+.2e\n",
+                m.youngsModulus, speed(), measured.contactTime / tc - 1.0, measured.largestOverlap / deltaMax - 1.0);
 }
 
 TEST_P(HertzImpact, SphereWallContactTimeAndOverlapMatchHertz)
@@ -126,6 +127,9 @@ TEST_P(HertzImpact, SphereWallContactTimeAndOverlapMatchHertz)
     const double deltaMax = theoryOverlap(mass, radius, eStar, speed());
     for (const bool triangulated : {false, true}) {
         const auto measured = sphereWallImpact(m, radius, speed(), 1.0, triangulated);
+        std::printf("sphere-%s E %.3g Pa, v %.2g m/s: contact time error %+.2e, overlap error %+.2e\n",
+                    triangulated ? "triangles" : "plane", m.youngsModulus, speed(), measured.contactTime / tc - 1.0,
+                    measured.largestOverlap / deltaMax - 1.0);
         EXPECT_NEAR(measured.contactTime / tc, 1.0, 0.01) << (triangulated ? "triangles" : "plane");
         EXPECT_NEAR(measured.largestOverlap / deltaMax, 1.0, 0.01) << (triangulated ? "triangles" : "plane");
     }
@@ -143,6 +147,7 @@ TEST_P(Restitution, SphereSphereReboundRecoversRequestedRestitution)
     const double e = GetParam();
     for (const double speed : {0.1, 2.0}) {
         const auto measured = twoSphereImpact(test::particleMaterial(), 2e-3, speed, e);
+        std::printf("sphere-sphere e %.1f, v %.1f m/s: restitution error %+.2e\n", e, speed, measured.speedRatio / e - 1.0);
         EXPECT_NEAR(measured.speedRatio / e, 1.0, 0.01) << "speed " << speed;
     }
 }
@@ -151,6 +156,7 @@ TEST_P(Restitution, SphereWallReboundRecoversRequestedRestitution)
 {
     const double e = GetParam();
     const auto measured = sphereWallImpact(test::particleMaterial(), 2e-3, 1.0, e, false);
+    std::printf("sphere-plane e %.1f: restitution error %+.2e\n", e, measured.speedRatio / e - 1.0);
     EXPECT_NEAR(measured.speedRatio / e, 1.0, 0.01);
 }
 

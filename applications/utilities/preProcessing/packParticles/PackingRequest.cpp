@@ -2,8 +2,17 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace softgrain::packing {
+
+std::string shortNumber(double value)
+{
+    std::ostringstream text;
+    text.precision(4);
+    text << value;
+    return text.str();
+}
 
 double DiameterDistribution::meanVolume() const
 {
@@ -55,8 +64,8 @@ ChamberRequest readChamber(const core::Dictionary& d, const std::string& name, c
     } else {
         const double phi = d.getInRange("solidFraction", 0.0, 1.0, true, false);
         if (phi > randomClosePacking)
-            throw d.error("solidFraction", "a solid fraction of " + std::to_string(phi) +
-                                               " is above random close packing (" + std::to_string(randomClosePacking) +
+            throw d.error("solidFraction", "a solid fraction of " + shortNumber(phi) +
+                                               " is above random close packing (" + shortNumber(randomClosePacking) +
                                                "): no random packing of spheres reaches it");
         c.solidFraction = phi;
     }

@@ -47,6 +47,9 @@ struct PackingRequest {
 // Highest solid fraction a random packing of spheres reaches (random close packing).
 inline constexpr double randomClosePacking = 0.64;
 
+// A number for a message: 4 significant digits ("0.7", "7.2e-05").
+std::string shortNumber(double value);
+
 // Reads and checks the dictionary; chamber sub-dictionaries are those named chamber<N>.
 PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::MaterialTable& materials);
 

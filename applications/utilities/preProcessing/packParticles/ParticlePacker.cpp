@@ -25,9 +25,9 @@ std::vector<std::size_t> plannedCounts(const PackingRequest& request, const std:
         const CavitySurface& cavity = cavities[c];
         if (chamber.diameter.largest >= cavity.smallestExtent())
             throw core::InputError(where, chamber.name,
-                                   "particles of diameter " + std::to_string(chamber.diameter.largest) +
+                                   "particles of diameter " + shortNumber(chamber.diameter.largest) +
                                        " m do not fit a cavity whose narrowest extent is " +
-                                       std::to_string(cavity.smallestExtent()) + " m");
+                                       shortNumber(cavity.smallestExtent()) + " m");
         const double meanVolume = chamber.diameter.meanVolume();
         const std::size_t count =
             chamber.count ? *chamber.count
@@ -35,9 +35,9 @@ std::vector<std::size_t> plannedCounts(const PackingRequest& request, const std:
         const double fraction = static_cast<double>(count) * meanVolume / cavity.volume();
         if (fraction > randomClosePacking)
             throw core::InputError(where, chamber.name,
-                                   std::to_string(count) + " particles would fill " + std::to_string(fraction) +
-                                       " of the cavity (" + std::to_string(cavity.volume()) +
-                                       " m^3), above random close packing (" + std::to_string(randomClosePacking) +
+                                   std::to_string(count) + " particles would fill " + shortNumber(fraction) +
+                                       " of the cavity (" + shortNumber(cavity.volume()) +
+                                       " m^3), above random close packing (" + shortNumber(randomClosePacking) +
                                        "): they do not fit");
         if (count == 0)
             throw core::InputError(where, chamber.name, "the request gives no particle for this cavity");
@@ -157,7 +157,13 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
     std::printf("Time step %.3g s (%.2f of the Rayleigh step of the inserted particles)\n", dt,
                 request.settling.timeStepFraction);
     dem::DemSettings settings{dt, 0.2 * smallestRadius, request.settling.gravity};
-    dem::DemSimulation sim(std::move(particles), materials, contact, settings);
+    // Frictionless while growing, so that the particles slide past each other to a dense state
+    // instead of jamming with large overlaps (frictional spheres jam near 0.55); the real
+    // contact law takes over once they have their size.
+    dem::ContactModel growthContact = contact;
+    growthContact.tangential = dem::NoTangential{};
+    growthContact.rolling = dem::NoRolling{};
+    dem::DemSimulation sim(std::move(particles), materials, growthContact, settings);
     for (const auto& cavity : cavities)
         sim.addTriangulatedWall(dem::TriangulatedWall(cavity.nodeX(), cavity.nodeY(), cavity.nodeZ(),
                                                       cavity.triangles(), wallMaterial));
@@ -184,6 +190,8 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
             for (const auto& g : growths)
                 g.apply(sim.particles(), sim.time());
         }
+        if (sim.time() > request.settling.growthTime)
+            sim.setContactModel(contact);
         result.meanKineticEnergy = sim.particles().kineticEnergy() / n;
         if (sim.time() >= nextReport) {
             std::printf("  t = %.4f s  mean kinetic energy %.3e J\n", sim.time(), result.meanKineticEnergy);
@@ -225,10 +233,12 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
             const double overlap = p.radius[i] + p.radius[j] - norm(p.position(i) - p.position(j));
             auto& largest = result.chambers[chamberIndex(p.chamber[i])].largestOverlapRatio;
             largest = std::max(largest, overlap / std::min(p.radius[i], p.radius[j]));
+            if (p.chamber[i] != p.chamber[j] && overlap > 0.0)
+                std::printf("Warning: particles %zu and %zu of different chambers touch\n", i, j);
         }
         for (std::size_t w = 0; w < sim.triangulatedWallCount(); ++w)
             for (const auto& contact : sim.triangulatedWall(w).contactsOf(i)) {
-                auto& largest = result.chambers[chamberIndex(p.chamber[i])].largestOverlapRatio;
+                auto& largest = result.chambers[chamberIndex(p.chamber[i])].largestWallOverlapRatio;
                 largest = std::max(largest, contact.overlap / p.radius[i]);
             }
     }

@@ -26,7 +26,8 @@ struct ChamberSummary {
     std::string name;
     std::size_t count = 0;
     double solidFraction = 0.0;      // particle volume / cavity volume
-    double largestOverlapRatio = 0.0; // largest overlap / smaller radius, particle-particle or particle-wall
+    double largestOverlapRatio = 0.0;     // largest particle-particle overlap / smaller radius
+    double largestWallOverlapRatio = 0.0; // largest particle-wall overlap / radius
 };
 
 struct PackingResult {

@@ -77,8 +77,8 @@ int main(int argc, char* argv[])
                         "the threshold %.3e J; writing the state reached (raise maxTime to settle further)\n",
                         result.settlingTime, result.meanKineticEnergy, request.settling.kineticEnergyPerParticle);
         for (const auto& c : result.chambers)
-            std::printf("%s: %zu particles, solid fraction %.4f, largest overlap %.3e of a radius\n", c.name.c_str(),
-                        c.count, c.solidFraction, c.largestOverlapRatio);
+            std::printf("%s: %zu particles, solid fraction %.4f, largest overlap %.3e of a radius (walls %.3e)\n",
+                        c.name.c_str(), c.count, c.solidFraction, c.largestOverlapRatio, c.largestWallOverlapRatio);
 
         // 3. Write 0/particles and VTK/particles_0.vtp; other files in 0/ are left alone.
         std::filesystem::create_directories(theCase.time("0"));

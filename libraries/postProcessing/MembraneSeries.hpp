@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "core/ArgList.hpp"
 #include "core/Case.hpp"
 #include "io/StateFiles.hpp"
 #include "mesh/HexMesh.hpp"

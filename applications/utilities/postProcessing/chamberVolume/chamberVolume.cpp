@@ -43,8 +43,10 @@ int main(int argc, char* argv[])
             initial.push_back(cavityVolume(mesh.nodes, mesh.faceGroups.at(name).faces));
             std::printf("%s: %zu faces, initial volume %.9e m^3\n", name.c_str(), mesh.faceGroups.at(name).faces.size(), initial.back());
         }
-        for (std::size_t k = 0; k < chambers.size(); ++k) columns.push_back({"V" + std::to_string(k + 1), "m^3"});
-        for (std::size_t k = 0; k < chambers.size(); ++k) columns.push_back({"J" + std::to_string(k + 1), "-"});
+        // Names appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+        const auto numbered = [](char letter, std::size_t k) { return std::string(1, letter).append(std::to_string(k + 1)); };
+        for (std::size_t k = 0; k < chambers.size(); ++k) columns.push_back({numbered('V', k), "m^3"});
+        for (std::size_t k = 0; k < chambers.size(); ++k) columns.push_back({numbered('J', k), "-"});
         ResultTable table({"chamberVolume: cavity volumes by the divergence theorem over the deformed cavity surfaces",
                            "J = V_initial / V, V_initial from the reference mesh constant/membrane.msh"},
                           columns);

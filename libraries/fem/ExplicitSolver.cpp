@@ -112,6 +112,8 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
     state_.velocity = NodalVectors(nNodes);
     state_.previousExternalForce = NodalVectors(nNodes);
     state_.previousInternalForce = NodalVectors(nNodes);
+    state_.previousDampingForce = NodalVectors(nNodes);
+    dampingForce_ = NodalVectors(nNodes);
     state_.elementRotation.assign(nElements, Eigen::Quaterniond::Identity());
     state_.eigenstrainSensitivity.assign(nElements, 0.0);
     state_.previousEigenstrain.assign(nElements, 0.0);
@@ -392,6 +394,9 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
         const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;
         const Eigen::Vector3d wBefore = first ? (2.0 * oldAngular - s.angularVelocity).eval() : oldAngular;
         kineticAtStep += 0.5 * body.mass * vBefore.dot(s.velocity) + 0.5 * wBefore.dot(inertiaWorld * s.angularVelocity);
+        // Damping dissipation of the body, midpoint rule (the nodes use the exact trapezoidal form).
+        const Eigen::Vector3d vMid = 0.5 * (oldVelocity + s.velocity), wMid = 0.5 * (oldAngular + s.angularVelocity);
+        bodyDissipation_ += alpha * dtAverage * (body.mass * vMid.squaredNorm() + wMid.dot(inertiaWorld * wMid));
         s.centre += dt * s.velocity;
         s.rotation = rotationFromVector(dt * s.angularVelocity) * s.rotation;
         kinetic += 0.5 * body.mass * s.velocity.squaredNorm() + 0.5 * s.angularVelocity.dot(inertiaWorld * s.angularVelocity);
@@ -462,6 +467,8 @@ void ExplicitSolver::step(double dt)
     // half-step velocities is the integrator's own invariant), so a balance error means instability
     // or nonlinearity, not the high-frequency noise a sudden load excites near the limit.
     const NodalVectors& fintPrevious = state_.previousInternalForce;
+    const NodalVectors& dampingPrevious = state_.previousDampingForce;
+    NodalVectors& dampingNow = dampingForce_;
     const std::array<double, 8> workAndDamping = deterministicSum<8>(nNodes, threads, [&](std::size_t i) {
         const Eigen::Vector3d old = v[i];
         const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
@@ -476,7 +483,13 @@ void ExplicitSolver::step(double dt)
         v.x[i] = updated.x();
         v.y[i] = updated.y();
         v.z[i] = updated.z();
-        const Eigen::Vector3d mid = first ? old : 0.5 * (old + updated);
+        // The damping force -alpha m v_n, v_n = (v_(n-1/2) + v_(n+1/2)) / 2, is what the update above
+        // applied; its work is booked like the external forces' (trapezoidal over [t_(n-1), t_n]).
+        const Eigen::Vector3d dampingForce = -alpha * m * 0.5 * (old + updated);
+        const double dampingWork = 0.5 * dtPrevious * (dampingPrevious[i] + dampingForce).dot(old);
+        dampingNow.x[i] = dampingForce.x();
+        dampingNow.y[i] = dampingForce.y();
+        dampingNow.z[i] = dampingForce.z();
         // At the first step v_(-1/2) is the fictitious 2 v_0 - v_(1/2) of the half-step start.
         const Eigen::Vector3d before = first ? (2.0 * old - updated).eval() : old;
         const Eigen::Vector3d products = 0.5 * m * before.cwiseProduct(updated);
@@ -486,14 +499,18 @@ void ExplicitSolver::step(double dt)
         // Underwood's Rayleigh quotient of the last increment: dx.K dx ~ dx.(fint_n - fint_(n-1)).
         const Eigen::Vector3d increment = dtPrevious * old;
         const Eigen::Vector3d stiffnessTimesIncrement = fint[i] - fintPrevious[i];
-        return std::array<double, 8>{work, alpha * m * mid.squaredNorm() * dtAverage, residual.squaredNorm(),
+        return std::array<double, 8>{work, -dampingWork, residual.squaredNorm(),
                                      applied.squaredNorm(), products.sum(), freeKinetic,
                                      increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm()};
     });
     // Adaptive dynamic relaxation: critical damping 2 omega of the mode the structure now moves in
     // (late in a relaxation, the slowest one), used from the next step on.
-    if (options_.adaptiveDamping && workAndDamping[7] > 0 && workAndDamping[6] > 0)
-        state_.adaptiveDamping = 2.0 * std::sqrt(workAndDamping[6] / workAndDamping[7]);
+    // A quotient above (2/dt)^2 is no mode of the mesh (the forces changed for another reason,
+    // e.g. a jump in eigenstrain or load) and is ignored.
+    if (options_.adaptiveDamping && workAndDamping[7] > 0 && workAndDamping[6] > 0) {
+        const double omegaSquared = workAndDamping[6] / workAndDamping[7];
+        if (omegaSquared * dt * dt < 4.0) state_.adaptiveDamping = 2.0 * std::sqrt(omegaSquared);
+    }
     outOfBalance_ = std::sqrt(workAndDamping[2]);
     externalNorm_ = std::sqrt(workAndDamping[3]);
     for (std::size_t k = 0; k < constraints_.size(); ++k)
@@ -509,7 +526,8 @@ void ExplicitSolver::step(double dt)
 
     // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
     //    structure is near a static equilibrium; all free motion is stopped there.
-    double dissipated = workAndDamping[1] + state_.pendingDissipation;
+    double dissipated = workAndDamping[1] + state_.pendingDissipation + bodyDissipation_;
+    bodyDissipation_ = 0;
     state_.pendingDissipation = 0;
     // Stopping the motion changes the integrator's energy by minus the kinetic product
     // 1/2 v_(n-1/2) M v_(n+1/2), which is negative when high modes dominate near the step limit:
@@ -572,6 +590,7 @@ void ExplicitSolver::step(double dt)
     kineticGrowth_ = std::abs(previousStepKinetic) > 0 ? std::abs(energy.kinetic / previousStepKinetic) : 0.0;
     if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
 
+    std::swap(state_.previousDampingForce, dampingForce_);
     state_.previousInternalForce.x = fint.x;
     state_.previousInternalForce.y = fint.y;
     state_.previousInternalForce.z = fint.z;

@@ -63,7 +63,7 @@ struct SolverOptions {
 struct SolverState {
     double time = 0, previousStep = 0;
     std::int64_t stepCount = 0;
-    NodalVectors position, velocity, previousExternalForce, previousInternalForce;
+    NodalVectors position, velocity, previousExternalForce, previousInternalForce, previousDampingForce;
     double adaptiveDamping = 0;   // current coefficient of adaptive dynamic relaxation, 1/s
     std::vector<Eigen::Quaterniond> elementRotation;
     std::vector<double> eigenstrainSensitivity, previousEigenstrain;   // per element, at t_(n-1)
@@ -207,7 +207,8 @@ private:
     std::vector<double> elementEigenstrain_;
 
     SolverState state_;
-    NodalVectors internalForce_, couplingForce_, externalForce_;
+    NodalVectors internalForce_, couplingForce_, externalForce_, dampingForce_;
+    double bodyDissipation_ = 0;
     ElementResults results_;
     double energyFloor_ = 0;
     double outOfBalance_ = 0, externalNorm_ = 0, kineticGrowth_ = 0;

@@ -26,7 +26,6 @@ struct ContactResponse {
     Vec3 tangentialForce; // its tangential part, for the torque
     Vec3 rollingTorque;   // extra torque on i from rolling resistance
     double normalForce = 0.0; // signed normal component (elastic + damping)
-    double elasticEnergy = 0.0; // normal Hertz energy 8/15 E* sqrt(R*) delta^(5/2), for energy checks
 };
 
 // Rotates the stored tangential displacement into the current tangent plane keeping its length
@@ -54,7 +53,6 @@ template <class Damping, class Tangential, class Rolling>
     const double normalVelocity = dot(c.relativeVelocity, c.normal); // < 0 while approaching
     const double elasticNormal = 2.0 / 3.0 * normalStiffness * c.overlap; // 4/3 E* sqrt(R*) delta^1.5
     r.normalForce = elasticNormal - damping.normalCoefficient(normalStiffness, c.effectiveMass) * normalVelocity;
-    r.elasticEnergy = 0.4 * elasticNormal * c.overlap;
     r.force = r.normalForce * c.normal;
 
     if constexpr (std::is_same_v<Tangential, MindlinTangential>) {

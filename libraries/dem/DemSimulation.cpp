@@ -42,14 +42,14 @@ std::size_t DemSimulation::addTriangulatedWall(TriangulatedWall wall, WallMotion
     if (wall.material() < 0 || static_cast<std::size_t>(wall.material()) >= materials_.size())
         throw std::out_of_range("DEM: triangulated wall material index out of range");
     meshes_.push_back({std::move(wall), motion});
-    neighbours_ = NeighbourList(settings_.skin); // forces a rebuild that includes the new wall
+    contactSearchStale_ = true; // the new wall needs its candidates; pair springs are kept
     forcesCurrent_ = false;
     return meshes_.size() - 1;
 }
 
 void DemSimulation::updateContactSearch()
 {
-    bool rebuild = neighbours_.needsRebuild(particles_);
+    bool rebuild = contactSearchStale_ || neighbours_.needsRebuild(particles_);
     // The candidates stay complete while particle and node motions each stay below skin/2.
     for (const auto& mesh : meshes_)
         rebuild = rebuild || mesh.wall.largestNodeDisplacementSinceBuild() > 0.5 * settings_.skin;
@@ -61,9 +61,12 @@ void DemSimulation::updateContactSearch()
     for (auto& shear : planeShear_)
         shear.resize(particles_.size());
     planeTouching_.resize(particles_.size(), 0);
+    contactSearchStale_ = false;
 }
 
-void DemSimulation::computeForces()
+void DemSimulation::computeForces() { evaluateForces(false); }
+
+void DemSimulation::evaluateForces(bool halfKickAfterwards)
 {
     updateContactSearch();
     ParticleData& p = particles_;
@@ -170,6 +173,20 @@ void DemSimulation::computeForces()
             }
         };
 
+        // The second half-kick of velocity Verlet, done as soon as particle i's force is complete
+        // (it reads and writes particle i only), saves a pass over the particles and a barrier.
+        const double halfStep = 0.5 * dt;
+        const Vec3 gravity = settings_.gravity;
+        const auto halfKick = [&](std::size_t i) {
+            const double overMass = halfStep / mass[i], overInertia = halfStep / p.inertia[i];
+            p.vx[i] += overMass * p.fx[i] + halfStep * gravity.x;
+            p.vy[i] += overMass * p.fy[i] + halfStep * gravity.y;
+            p.vz[i] += overMass * p.fz[i] + halfStep * gravity.z;
+            p.wx[i] += overInertia * p.tx[i];
+            p.wy[i] += overInertia * p.ty[i];
+            p.wz[i] += overInertia * p.tz[i];
+        };
+
         if (deterministic) {
 #pragma omp parallel for schedule(static) if (threaded)
             for (std::size_t i = 0; i < n; ++i)
@@ -199,6 +216,8 @@ void DemSimulation::computeForces()
                     wallContacts(i, force, torque, scratch);
                     p.fx[i] = force.x; p.fy[i] = force.y; p.fz[i] = force.z;
                     p.tx[i] = torque.x; p.ty[i] = torque.y; p.tz[i] = torque.z;
+                    if (halfKickAfterwards)
+                        halfKick(i);
                 }
             }
         } else {
@@ -227,6 +246,8 @@ void DemSimulation::computeForces()
                     wallContacts(i, force, torque, scratch);
                     p.fx[i] += force.x; p.fy[i] += force.y; p.fz[i] += force.z;
                     p.tx[i] += torque.x; p.ty[i] += torque.y; p.tz[i] += torque.z;
+                    if (halfKickAfterwards)
+                        halfKick(i);
                 }
             }
         }
@@ -251,8 +272,7 @@ void DemSimulation::step()
     time_ += dt;
     if (growth_)
         growth_->apply(particles_, time_);
-    computeForces();
-    kick(particles_, dt, settings_.gravity);
+    evaluateForces(true); // forces at the new positions, then the second half-kick
 }
 
 void DemSimulation::run(std::size_t steps)

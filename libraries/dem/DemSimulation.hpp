@@ -87,6 +87,9 @@ private:
         WallMotion motion;
     };
     void updateContactSearch();
+    // Forces, torques and wall reactions; with halfKickAfterwards each particle also gets the
+    // second half-kick of velocity Verlet as soon as its force is complete.
+    void evaluateForces(bool halfKickAfterwards);
 
     ParticleData particles_;
     MaterialTable materials_;
@@ -105,6 +108,7 @@ private:
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;
     bool forcesCurrent_ = false;
+    bool contactSearchStale_ = true;
 };
 
 } // namespace softgrain::dem

@@ -141,3 +141,58 @@ TEST(Incline, SphereRollsWithoutSlipBelowSevenHalvesFrictionAndSlipsAbove)
 
 } // namespace
 } // namespace softgrain::dem
+
+namespace softgrain::dem {
+namespace {
+
+// Reference: rigid-body dynamics of a sphere rolling without slip on a level plane against a
+// constant rolling torque M = mu_r r m g: deceleration a = M / (r m (1 + I/(m r^2))) = 5/7 mu_r g.
+// Tolerance: 1%.
+TEST(RollingResistance, ConstantTorqueDeceleratesRollingSphereAtFiveSeventhsMuRG)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double radius = 2e-3, g = 9.81, muR = 0.1, speed = 0.1;
+    ParticleData particles;
+    particles.addSphere({0.0, 0.0, radius}, radius, 0, materials, 0, {speed, 0.0, 0.0});
+    particles.setAngularVelocity(0, {0.0, speed / radius, 0.0}); // rolling: v = w r
+    ContactModelSelection selection;
+    selection.rolling = "constantTorque";
+    const auto model = makeContactModel(selection, {{"restitution", 0.5}, {"friction", 0.5}, {"rollingFriction", muR}});
+    DemSimulation sim(particles, materials, model, {5e-7, 0.1 * radius, {0.0, 0.0, -g}});
+    sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
+    sim.run(10000); // 5 ms: the first touch has settled
+    const double v1 = sim.particles().vx[0], t1 = sim.time();
+    sim.run(40000);
+    const double deceleration = (v1 - sim.particles().vx[0]) / (sim.time() - t1);
+    std::printf("rolling resistance: deceleration error %+.2e\n", deceleration / (5.0 / 7.0 * muR * g) - 1.0);
+    EXPECT_NEAR(deceleration / (5.0 / 7.0 * muR * g), 1.0, 0.01);
+}
+
+// The paper's damping (F = -c m* v) has no closed-form restitution with Hertz; what must hold:
+// no damping gives e = 1 (to 1e-6), and e falls as the rate c grows.
+TEST(ViscousReducedMassDamping, RestitutionIsOneWithoutDampingAndFallsWithTheRate)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const auto restitution = [&](double rate) {
+        ContactModelSelection selection;
+        selection.damping = "viscousReducedMass";
+        selection.tangential = "none";
+        const auto model = makeContactModel(selection, {{"normalDampingRate", rate}, {"tangentialDampingRate", rate}});
+        ParticleData particles;
+        particles.addSphere({0.0, 0.0, 2.001e-3}, 2e-3, 0, materials, 0, {0.0, 0.0, -1.0});
+        DemSimulation sim(particles, materials, model, {1e-8, 2e-4, {}});
+        sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
+        while (sim.particles().vz[0] < 0.0 || sim.particles().z[0] < 2e-3)
+            sim.step();
+        return sim.particles().vz[0];
+    };
+    const double none = restitution(0.0), some = restitution(2e4), more = restitution(1e5);
+    std::printf("viscousReducedMass: e = %.6f (c = 0), %.4f (c = 2e4 /s), %.4f (c = 1e5 /s)\n", none, some, more);
+    EXPECT_NEAR(none, 1.0, 1e-6);
+    EXPECT_LT(some, 0.99);
+    EXPECT_LT(more, some);
+    EXPECT_GT(more, 0.0);
+}
+
+} // namespace
+} // namespace softgrain::dem

@@ -77,8 +77,17 @@ struct ActuationSettings {
     double gamma = 0, temperatureRise = 0;   // as given, for the log
 };
 
+// Which face groups do what. The finger's defaults; validation scenes (a plate, a closed box)
+// name their own.
+struct BoundarySettings {
+    std::string fixedGroup = "fixed";                         // empty: nothing fixed
+    std::string endBoardGroup = "tip";                        // empty: no end board
+    std::vector<std::string> contactGroups{"chamber1", "chamber2"};   // the particles' walls (those present)
+};
+
 struct CaseSettings {
     ControlSettings control;
+    BoundarySettings boundary;
     MembraneSettings membrane;
     EndBoardSettings endBoard;
     dem::MaterialTable particleMaterials;   // in the order of constant/materialProperties

@@ -45,8 +45,9 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     : settings_(settings), mesh_(mesh)
 {
     const auto& q = settings_.control.quasiStatic;
-    for (std::size_t k = 1; k <= 2; ++k)
-        if (mesh_.faceGroups.count("chamber" + std::to_string(k))) chamberGroups_.push_back("chamber" + std::to_string(k));
+    for (const auto& group : settings_.boundary.contactGroups)
+        if (mesh_.faceGroups.count(group)) chamberGroups_.push_back(group);
+    if (chamberGroups_.empty()) throw SimulationFailure("the mesh has none of the particles' contact face groups");
 
     // The membrane: fixed top face, rigid end board tied to the tip face.
     fem::SolverOptions options;
@@ -57,9 +58,9 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.massDamping = q.membraneDamping;
     options.threads = 0;
     fem_ = std::make_unique<fem::ExplicitSolver>(mesh_, settings_.membrane.material, options);
-    fem_->fixNodes(mesh_.nodesOf("fixed"));
-    {
-        const auto tipNodes = mesh_.nodesOf("tip");
+    if (!settings_.boundary.fixedGroup.empty()) fem_->fixNodes(mesh_.nodesOf(settings_.boundary.fixedGroup));
+    if (!settings_.boundary.endBoardGroup.empty()) {
+        const auto tipNodes = mesh_.nodesOf(settings_.boundary.endBoardGroup);
         Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
         for (auto n : tipNodes) {
             low = low.cwiseMin(mesh_.nodes[n]);
@@ -88,6 +89,9 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
 
     setUpActuation();
     chooseTimeSteps();
+    // Forces of the initial state: the first sub-step's kick uses them, and stage 2 passes on
+    // the reaction of exactly the force each kick used.
+    dem_->computeForces();
 }
 
 void CoupledSolver::setUpActuation()
@@ -161,17 +165,32 @@ void CoupledSolver::chooseTimeSteps()
     dem_->setTimeStep(steps_.dem);
 }
 
-void CoupledSolver::advanceCycle()
+bool CoupledSolver::updateTimeSteps()
 {
+    const double stable = fem_->stableTimeStep();
+    if (steps_.fem <= stable) return false;
+    // A margin, so that the step is not cut again at every check while the mesh keeps shrinking.
+    steps_.fem = 0.9 * stable;
+    steps_.dem = steps_.fem / steps_.subCycles;
+    return true;
+}
+
+void CoupledSolver::advanceCycle(double femStep)
+{
+    if (femStep <= 0 || femStep > steps_.fem) femStep = steps_.fem;
+    const double demStep = femStep / steps_.subCycles;
+    dem_->setTimeStep(demStep);
     auto& wall = dem_->triangulatedWall(wallIndex_);
     const double drag = settings_.control.quasiStatic.particleDamping;
-    const double dragFactor = std::exp(-drag * steps_.dem);
+    const double dragFactor = std::exp(-drag * demStep);
     // 1. The wall takes the membrane's current surface.
     membraneWall_->updateWall(wall, *fem_);
-    // 2. DEM sub-steps against it.
+    // 2. DEM sub-steps against it. Velocity Verlet changes a particle's half-step momentum by
+    //    dt times the force at the start of each step, so that force's reaction is the one summed:
+    //    the membrane then receives exactly the impulse the particles lose.
     for (int s = 0; s < steps_.subCycles; ++s) {
-        dem_->step();
         membraneWall_->accumulate(wall);
+        dem_->step();
         if (drag > 0) {
             auto& p = dem_->particles();
             for (std::size_t i = 0; i < p.size(); ++i) {
@@ -183,7 +202,7 @@ void CoupledSolver::advanceCycle()
     // 3. Their mean reaction loads the membrane.
     membraneWall_->applyTo(*fem_);
     // 4. One FEM step.
-    fem_->step(steps_.fem);
+    fem_->step(femStep);
 }
 
 Diagnostics CoupledSolver::diagnostics() const

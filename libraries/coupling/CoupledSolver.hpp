@@ -48,8 +48,12 @@ class CoupledSolver {
 public:
     CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& mesh, dem::ParticleData particles);
 
-    // One coupling cycle (stages 1-4). Throws SimulationFailure or fem::SimulationError.
-    void advanceCycle();
+    // One coupling cycle (stages 1-4) of femStep (0: the current step; shorter ones land a cycle
+    // on a write time). Throws SimulationFailure or fem::SimulationError.
+    void advanceCycle(double femStep = 0);
+    // The membrane's stable step falls as its elements shrink and distort: re-estimate it and
+    // shorten both steps when needed (never lengthen them). Returns true when they changed.
+    bool updateTimeSteps();
 
     double time() const { return fem_->time(); }
     std::int64_t cycles() const { return fem_->stepCount(); }
@@ -66,7 +70,8 @@ public:
     dem::DemSimulation& dem() { return *dem_; }
     const mesh::HexMesh& mesh() const { return mesh_; }
     const CaseSettings& settings() const { return settings_; }
-    std::size_t endBoard() const { return endBoard_; }
+    // The end board's rigid-body index, when the case has one.
+    std::optional<std::size_t> endBoard() const { return endBoard_; }
     // The masses as simulated (particle density scaling applied) over the physical ones.
     double particleDensityScaling() const { return settings_.control.quasiStatic.particleDensityScaling; }
 
@@ -80,7 +85,7 @@ private:
     std::unique_ptr<dem::DemSimulation> dem_;
     std::unique_ptr<MembraneWall> membraneWall_;
     std::size_t wallIndex_ = 0;
-    std::size_t endBoard_ = 0;
+    std::optional<std::size_t> endBoard_;
     TimeSteps steps_;
     std::vector<std::string> chamberGroups_;
 };

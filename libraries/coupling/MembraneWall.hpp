@@ -24,7 +24,7 @@ public:
     dem::TriangulatedWall makeWall() const;
     // Stage 1 of a coupling cycle: the wall takes the FE surface's positions and velocities.
     void updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSolver& fem);
-    // After each DEM sub-step: add that step's reactions.
+    // Before each DEM sub-step: add the reactions of the forces that step starts from.
     void accumulate(const dem::TriangulatedWall& wall);
     // Stage 3: the mean reaction of the sub-steps goes into the FE external forces; resets.
     void applyTo(fem::ExplicitSolver& fem);

@@ -1,5 +1,6 @@
 #include "io/VtkWriters.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -115,7 +116,11 @@ void writePvd(const std::filesystem::path& file, std::span<const SeriesEntry> en
 {
     std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
     for (const auto& e : entries)
-        text += "    <DataSet timestep=\"" + std::to_string(e.time) + "\" part=\"" + std::to_string(e.part) + "\" file=\"" + e.file + "\"/>\n";
+    {
+        char time[32];   // 12 significant digits: std::to_string's 6 decimals would turn 1e-7 s into 0
+        std::snprintf(time, sizeof time, "%.12g", e.time);
+        text += "    <DataSet timestep=\"" + std::string(time) + "\" part=\"" + std::to_string(e.part) + "\" file=\"" + e.file + "\"/>\n";
+    }
     text += "  </Collection>\n</VTKFile>\n";
     const auto temporary = temporaryFor(file);
     {

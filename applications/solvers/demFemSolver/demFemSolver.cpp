@@ -63,13 +63,15 @@ void writeTimeDirectory(const core::Case& theCase, const coupling::CoupledSolver
         put("demTimeStep", solver.timeSteps().dem);
         put("femTimeStep", solver.timeSteps().fem);
         put("particleDensityScaling", scaling);
-        const auto& board = fem.rigidBody(solver.endBoard());
-        std::snprintf(value, sizeof value, "(%.17g %.17g %.17g)", board.centre.x(), board.centre.y(), board.centre.z());
-        state.set("endBoardCentre", value);
-        const Eigen::AngleAxisd rotation(board.rotation);
-        const Eigen::Vector3d axis = rotation.axis() * rotation.angle();
-        std::snprintf(value, sizeof value, "(%.17g %.17g %.17g)", axis.x(), axis.y(), axis.z());
-        state.set("endBoardRotationVector", value);
+        if (solver.endBoard()) {
+            const auto& board = fem.rigidBody(*solver.endBoard());
+            std::snprintf(value, sizeof value, "(%.17g %.17g %.17g)", board.centre.x(), board.centre.y(), board.centre.z());
+            state.set("endBoardCentre", value);
+            const Eigen::AngleAxisd rotation(board.rotation);
+            const Eigen::Vector3d axis = rotation.axis() * rotation.angle();
+            std::snprintf(value, sizeof value, "(%.17g %.17g %.17g)", axis.x(), axis.y(), axis.z());
+            state.set("endBoardRotationVector", value);
+        }
         state.writeFile(dir / "solverState", "solverState");
     });
 }
@@ -131,7 +133,7 @@ int main(int argc, char* argv[])
                     settings.actuation.actuationTime, q.membraneMassScaling, solver.fem().addedMass(), q.particleDensityScaling,
                     q.particleStiffnessScaling, q.membraneDamping, q.particleDamping);
         const double endTime = settings.control.endTime;
-        const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));
+        const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps
         std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n\n", endTime, totalCycles,
                     totalCycles * steps.subCycles);
 
@@ -143,6 +145,7 @@ int main(int argc, char* argv[])
         auto lastProgress = wallStart;
         const double interval = settings.control.writeInterval;
         double nextWrite = start.value + interval;
+        double lastWritten = start.value;
         const double startTime = solver.time();
         if (start.value == 0 && !std::filesystem::exists(theCase.time("0") / "membrane")) {
             // Complete 0/ so that every time directory, the first included, holds the full state.
@@ -154,10 +157,17 @@ int main(int argc, char* argv[])
             });
         }
         try {
-            while (solver.time() < endTime - 0.5 * steps.fem) {
-                solver.advanceCycle();
+            while (solver.time() < endTime - 1e-9 * steps.fem) {
+                if (solver.cycles() % 10 == 0 && solver.updateTimeSteps())
+                    std::printf("Time steps shortened to DEM %.4g s, FEM %.4g s: the membrane's stable step fell as it deformed\n", steps.dem, steps.fem);
+                // Land exactly on the next write time, without leaving a sliver of a step.
+                const double remaining = std::min(nextWrite, endTime) - solver.time();
+                double step = steps.fem;
+                if (remaining <= step * (1 + 1e-9)) step = remaining;
+                else if (remaining < 2 * step) step = 0.5 * remaining;
+                solver.advanceCycle(step);
                 const auto now = std::chrono::steady_clock::now();
-                const bool writeNow = solver.time() >= nextWrite - 0.5 * steps.fem;
+                const bool writeNow = solver.time() >= nextWrite - 1e-9 * steps.fem;
                 const bool progressNow = std::chrono::duration<double>(now - lastProgress).count() >= settings.control.progressInterval;
                 if (writeNow || progressNow || solver.cycles() % 200 == 0) {
                     const auto d = solver.diagnostics();
@@ -181,6 +191,7 @@ int main(int argc, char* argv[])
                 }
                 if (writeNow) {
                     writeTimeDirectory(theCase, solver);
+                    lastWritten = solver.time();
                     std::printf("Wrote time directory %s\n", core::Case::timeName(solver.time()).c_str());
                     nextWrite += interval;
                 }
@@ -197,7 +208,7 @@ int main(int argc, char* argv[])
                          theCase.latestTime() ? theCase.latestTime()->name.c_str() : "none");
             return 3;
         }
-        if (solver.time() + 0.5 * steps.fem < nextWrite) writeTimeDirectory(theCase, solver);
+        if (solver.time() > lastWritten) writeTimeDirectory(theCase, solver);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::printf("\nEnd: t = %g s after %lld FEM and %lld DEM steps in %s wall time\n", solver.time(), static_cast<long long>(solver.cycles()),
                     static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());

@@ -1,0 +1,5 @@
+add_executable(couplingTests CoupledSolverTest.cpp)
+target_link_libraries(couplingTests PRIVATE softgrain::coupling GTest::gtest_main)
+target_compile_definitions(couplingTests PRIVATE GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>")
+add_dependencies(couplingTests gripperMesh)
+gtest_discover_tests(couplingTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,219 @@
+// The coupled DEM-FEM solver on scenes with known answers.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "coupling/CoupledSolver.hpp"
+#include "mesh/BoxMesh.hpp"
+#include "mesh/GripperGeometry.hpp"
+#include "mesh/MshReader.hpp"
+
+using namespace softgrain;
+
+namespace {
+
+// A case set up in code: Ecoflex-like membrane, PMMA particles, Hertz-Mindlin with the given
+// restitution and friction, shrinkage actuation by `strain` over `actuationTime`.
+coupling::CaseSettings baseSettings(double restitution, double friction, double strain, double actuationTime)
+{
+    coupling::CaseSettings s;
+    s.membrane.materialModel = "neoHookean";
+    s.membrane.material = fem::NeoHookean::fromShearAndPoisson(48100, 0.48);
+    s.membrane.density = 950;
+    const auto moduli = fem::smallStrainModuli(s.membrane.material);
+    s.membrane.contactYoungsModulus = moduli.young;
+    s.membrane.contactPoissonRatio = moduli.poisson;
+    s.particleMaterials = {{"pmma", 1180, 2.91e9, 0.38}};
+    s.contactSelection = {"hertz", "restitution", friction > 0 ? "mindlin" : "none", "none"};
+    dem::ModelCoefficients c;
+    c.set("restitution", restitution);
+    c.set("friction", friction);
+    s.contact = dem::makeContactModel(s.contactSelection, c);
+    s.actuation.mode = coupling::ActuationMode::shrinkage;
+    s.actuation.finalStrain = strain;
+    s.actuation.actuationTime = actuationTime;
+    s.control.endTime = 1;
+    s.control.writeInterval = 1;
+    return s;
+}
+
+mesh::HexMesh gripperMesh(const std::string& name, const std::string& dictText)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("softgrainCoupling_" + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "system");
+    std::ofstream(dir / "system" / "gripperMeshDict") << "FoamFile { object gripperMeshDict; }\n" << dictText;
+    const std::string command = std::string(GRIPPER_MESH_EXE) + " -case " + dir.string() + " > " + (dir / "log").string() + " 2>&1";
+    if (std::system(command.c_str()) != 0) throw std::runtime_error("gripperMesh failed in " + dir.string());
+    return mesh::readMsh(dir / "constant" / "membrane.msh");
+}
+
+// A cubic lattice of spheres inside a box, with the given chamber id.
+void fillBox(dem::ParticleData& p, const mesh::Box& box, double radius, int chamber, double gap, int maxPerAxis = 1000)
+{
+    const dem::MaterialTable pmma{{"pmma", 1180, 2.91e9, 0.38}};
+    const double pitch = 2 * radius + gap;
+    const auto count = [&](double a, double b) { return std::min(maxPerAxis, static_cast<int>((b - a - gap) / pitch)); };
+    for (int i = 0; i < count(box.x0, box.x1); ++i)
+        for (int j = 0; j < count(box.y0, box.y1); ++j)
+            for (int k = 0; k < count(box.z0, box.z1); ++k)
+                p.addSphere({box.x0 + gap + radius + i * pitch, box.y0 + gap + radius + j * pitch, box.z0 + gap + radius + k * pitch}, radius, 0, pmma, chamber);
+}
+
+Eigen::Vector3d totalMomentum(const coupling::CoupledSolver& solver)
+{
+    // The membrane's velocities are at the half step; the particles' at the full step, so their
+    // momentum is taken at the same half step, m v - dt/2 F (velocity Verlet = leapfrog).
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    const auto& fem = solver.fem();
+    const auto masses = fem.nodalMasses();
+    for (std::size_t n = 0; n < masses.size(); ++n) p += masses[n] * fem.velocities()[n];
+    const auto& particles = solver.dem().particles();
+    const double half = 0.5 * solver.timeSteps().dem;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        p += Eigen::Vector3d(particles.mass[i] * particles.vx[i] - half * particles.fx[i], particles.mass[i] * particles.vy[i] - half * particles.fy[i],
+                             particles.mass[i] * particles.vz[i] - half * particles.fz[i]);
+    return p;
+}
+
+// A closed membrane box (the single-chamber finger, nothing fixed, no end board), particles
+// thrown at its walls, no damping, no gravity. Reference: Newton's third law through the load
+// transfer; tolerance 1e-10 of the initial momentum.
+TEST(CoupledSolver, ClosedBoxConservesLinearMomentum)
+{
+    const auto mesh = gripperMesh("box", "variant singleChamber; L 0.04; b 0.03; a1 0.012; a2 0.012; elementSize 0.004;\n");
+    auto s = baseSettings(1.0, 0.5, -0.02, 0.01);
+    s.boundary = {"", "", {"chamber1"}};
+    dem::ParticleData particles;
+    mesh::GripperGeometry g;
+    g.variant = mesh::ChamberVariant::singleChamber; g.L = 0.04; g.b = 0.03; g.a1 = 0.012; g.a2 = 0.012;
+    fillBox(particles, g.cavities()[0], 0.002, 1, 0.0015);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> speed(-0.5, 0.5);
+    for (std::size_t i = 0; i < particles.size(); ++i) particles.setVelocity(i, {1.0 + speed(random), speed(random), speed(random)});
+    ASSERT_GT(particles.size(), 20u);
+
+    coupling::CoupledSolver solver(s, mesh, particles);
+    const Eigen::Vector3d initial = totalMomentum(solver);
+    const double initialEnergy = solver.dem().particles().kineticEnergy();
+    std::size_t contacts = 0;
+    for (int cycle = 0; cycle < 400; ++cycle) {
+        solver.advanceCycle();
+        contacts = std::max(contacts, solver.dem().triangulatedWall(0).contactsOf(0).size());
+    }
+    const Eigen::Vector3d final = totalMomentum(solver);
+    const double drift = (final - initial).norm() / initial.norm();
+    const auto d = solver.diagnostics();
+    const double energy = d.demKinetic + d.femKinetic + d.femInternal + d.contactElastic;
+    std::printf("momentum drift %.3e relative over 400 cycles; energy now %.6e J (initial %.6e J, eigenstrain work %.3e J, FEM balance error %.2e)\n", drift,
+                energy, initialEnergy, d.eigenstrainWork, d.femBalanceError);
+    EXPECT_LT(drift, 1e-10);
+    // The particles did reach the walls: the membrane moved.
+    EXPECT_GT(solver.fem().energy().kinetic, 0.0);
+}
+
+// A sphere dropped on a very stiff (steel) membrane plate rebounds as from a rigid wall.
+// Reference: Hertz contact time t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5) with R* = r, m* = m and E*
+// of the sphere and the plate; tolerance 2%.
+TEST(CoupledSolver, StiffPlateReboundsLikeARigidWall)
+{
+    const auto plate = mesh::boxMesh({-0.02, -0.02, 0.0}, {0.04, 0.04, 0.01}, {4, 4, 2});
+    auto s = baseSettings(1.0, 0.0, -1e-9, 1.0);
+    s.membrane.materialModel = "stVenantKirchhoff";
+    s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(2.0e11, 0.3);
+    s.membrane.density = 7800;
+    s.membrane.contactYoungsModulus = 2.0e11;
+    s.membrane.contactPoissonRatio = 0.3;
+    s.boundary = {"zmin", "", {"zmax"}};
+    s.control.timeStep.automatic = false;
+    s.control.timeStep.subCycles = 1;
+    s.control.timeStep.fixedDemStep = 2e-8;
+    s.control.writeInterval = 2e-8;
+    const double r = 0.002, v = 1.0;
+    dem::ParticleData particles;
+    const dem::MaterialTable pmma{{"pmma", 1180, 2.91e9, 0.38}};
+    particles.addSphere({0.001, 0.0005, 0.01 + r + 2e-6}, r, 0, pmma, 1, {0, 0, -v});
+    coupling::CoupledSolver solver(s, plate, particles);
+
+    double start = -1, end = -1;
+    for (int step = 0; step < 4000 && end < 0; ++step) {
+        solver.advanceCycle();
+        const bool touching = !solver.dem().triangulatedWall(0).contactsOf(0).empty();
+        if (touching && start < 0) start = solver.time();
+        if (!touching && start >= 0) end = solver.time();
+    }
+    ASSERT_GT(end, 0) << "the sphere never left the plate";
+    const double m = solver.dem().particles().mass[0];
+    const double eStar = 1.0 / ((1 - 0.38 * 0.38) / 2.91e9 + (1 - 0.3 * 0.3) / 2.0e11);
+    const double theory = 2.868 * std::pow(m * m / (r * eStar * eStar * v), 0.2);
+    const double measured = end - start;
+    const double rebound = solver.dem().particles().vz[0] / v;
+    std::printf("contact time %.4e s, Hertz %.4e s (%.2f%%), rebound speed ratio %.4f\n", measured, theory, 100 * (measured / theory - 1), rebound);
+    EXPECT_NEAR(measured / theory, 1.0, 0.02);
+    EXPECT_NEAR(rebound, 1.0, 0.02);
+}
+
+// A fixed FEM step above the membrane's critical step fails before the first step, saying what
+// to change, instead of filling files with NaN.
+TEST(CoupledSolver, FixedStepAboveTheStableLimitIsRefused)
+{
+    const auto mesh = gripperMesh("unstable", "L 0.04; elementSize 0.004;\n");
+    auto s = baseSettings(0.5, 0.5, -0.1, 0.1);
+    s.control.timeStep.automatic = false;
+    s.control.timeStep.fixedDemStep = 1e-5;   // x 10 sub-cycles = 1e-4 s, several times the critical step
+    try {
+        coupling::CoupledSolver solver(s, mesh, dem::ParticleData{});
+        FAIL() << "no error";
+    } catch (const coupling::SimulationFailure& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("above the membrane's critical step"), std::string::npos) << what;
+        EXPECT_NE(what.find("demTimeStep"), std::string::npos) << what;
+    }
+}
+
+// Shrinkage of a finger with the given fill of each chamber; returns the end board's rotation
+// about y (the bending angle, degrees).
+double bendingAngle(int layersChamber1, int layersChamber2)
+{
+    const auto mesh = gripperMesh("finger", "L 0.048; elementSize 0.004;\n");
+    auto s = baseSettings(0.5, 0.5, -0.2, 0.02);
+    s.control.quasiStatic.membraneDamping = 50;
+    s.control.quasiStatic.particleDamping = 50;
+    s.control.quasiStatic.particleDensityScaling = 4;
+    s.control.writeInterval = 0.001;
+    mesh::GripperGeometry g;
+    g.L = 0.048;
+    dem::ParticleData particles;
+    const auto cavities = g.cavities();
+    for (int chamber = 0; chamber < 2; ++chamber) {
+        mesh::Box box = cavities[chamber];
+        const int layers = chamber == 0 ? layersChamber1 : layersChamber2;
+        box.z1 = box.z0 + layers * (0.004 + 0.0004) + 0.0004;   // fill from the free end up
+        fillBox(particles, box, 0.002, chamber + 1, 0.0004);
+    }
+    coupling::CoupledSolver solver(s, mesh, particles);
+    while (solver.time() < 0.025) {
+        if (solver.cycles() % 10 == 0) solver.updateTimeSteps();
+        solver.advanceCycle();
+    }
+    const Eigen::AngleAxisd rotation(solver.fem().rigidBody(*solver.endBoard()).rotation);
+    return (rotation.angle() * rotation.axis()).y() * 180 / M_PI;
+}
+
+// Symmetry (model.md: with equal fill the finger must not bend) and mirror symmetry (swapping
+// the chambers' contents flips the bending). Tolerance 1 degree.
+TEST(CoupledSolver, EqualFillDoesNotBendAndSwappedFillMirrors)
+{
+    const double equal = bendingAngle(8, 8);
+    const double oneWay = bendingAngle(8, 3);
+    const double swapped = bendingAngle(3, 8);
+    std::printf("bending: equal fill %.4f deg, chamber 1 fuller %.4f deg, swapped %.4f deg\n", equal, oneWay, swapped);
+    EXPECT_LT(std::abs(equal), 1.0);
+    EXPECT_GT(std::abs(oneWay), 1.0) << "unequal fill should bend the finger";
+    EXPECT_NEAR(oneWay, -swapped, 1.0);
+}
+
+} // namespace

@@ -380,11 +380,29 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
         const TiedBody& body = bodies_[b];
         RigidBodyState& s = state_.rigidBodies[b];
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+        Eigen::Vector3d applied = Eigen::Vector3d::Zero();
         for (auto n : body.nodes) {
             const Eigen::Vector3d f = externalForce_[n] - internalForce_[n];
             force += f;
+            applied += externalForce_[n];
             torque += (state_.position[n] - s.centre).cross(f);
         }
+        // Underwood's quotient, rigid-body part: increment times change of the internal force.
+        Eigen::Vector3d internalForce = Eigen::Vector3d::Zero(), internalTorque = Eigen::Vector3d::Zero();
+        for (auto n : body.nodes) {
+            internalForce += internalForce_[n];
+            internalTorque += (state_.position[n] - s.centre).cross(internalForce_[n]);
+        }
+        if (!first) {
+            const Eigen::Vector3d move = state_.previousStep * s.velocity, turn = state_.previousStep * s.angularVelocity;
+            bodyStiffnessQuotient_ += move.dot(internalForce - s.previousInternalForce) + turn.dot(internalTorque - s.previousInternalTorque);
+            bodyMassQuotient_ += body.mass * move.squaredNorm() + turn.dot(s.rotation * body.inertia * s.rotation.transpose() * turn);
+        }
+        s.previousInternalForce = internalForce;
+        s.previousInternalTorque = internalTorque;
+        // The body's net force is its out-of-balance in a quasi-static run.
+        bodyOutOfBalance_ += force.squaredNorm();
+        bodyExternal_ += applied.squaredNorm();
         const Eigen::Matrix3d inertiaWorld = s.rotation * body.inertia * s.rotation.transpose();
         const double damp = 0.5 * alpha * dtAverage;
         s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
@@ -503,23 +521,27 @@ void ExplicitSolver::step(double dt)
                                      applied.squaredNorm(), products.sum(), freeKinetic,
                                      increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm()};
     });
-    // Adaptive dynamic relaxation: critical damping 2 omega of the mode the structure now moves in
-    // (late in a relaxation, the slowest one), used from the next step on.
-    // A quotient above (2/dt)^2 is no mode of the mesh (the forces changed for another reason,
-    // e.g. a jump in eigenstrain or load) and is ignored.
-    if (options_.adaptiveDamping && workAndDamping[7] > 0 && workAndDamping[6] > 0) {
-        const double omegaSquared = workAndDamping[6] / workAndDamping[7];
-        if (omegaSquared * dt * dt < 4.0) state_.adaptiveDamping = 2.0 * std::sqrt(omegaSquared);
-    }
-    outOfBalance_ = std::sqrt(workAndDamping[2]);
-    externalNorm_ = std::sqrt(workAndDamping[3]);
     for (std::size_t k = 0; k < constraints_.size(); ++k)
         component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
 
     // 3. Rigid bodies (their nodes' forces go to them).
     const std::vector<RigidBodyState> bodiesAtStart = state_.rigidBodies;
     double bodyKineticAtStep = 0;
+    bodyOutOfBalance_ = bodyExternal_ = bodyStiffnessQuotient_ = bodyMassQuotient_ = 0;
     double kineticHalf = advanceRigidBodies(dtAverage, dt, first, bodyKineticAtStep);
+    // Adaptive dynamic relaxation: critical damping 2 omega of the mode the structure now moves in
+    // (late in a relaxation, the slowest one), used from the next step on.
+    // A quotient above (2/dt)^2 is no mode of the mesh (the forces changed for another reason,
+    // e.g. a jump in eigenstrain or load) and is ignored.
+    const double stiffnessQuotient = workAndDamping[6] + bodyStiffnessQuotient_;
+    const double massQuotient = workAndDamping[7] + bodyMassQuotient_;
+    if (options_.adaptiveDamping && massQuotient > 0 && stiffnessQuotient > 0) {
+        const double omegaSquared = stiffnessQuotient / massQuotient;
+        if (omegaSquared * dt * dt < 4.0) state_.adaptiveDamping = 2.0 * std::sqrt(omegaSquared);
+    }
+    double outOfBalanceSquared = workAndDamping[2], externalSquared = workAndDamping[3];
+    outOfBalance_ = std::sqrt(outOfBalanceSquared + bodyOutOfBalance_);
+    externalNorm_ = std::sqrt(externalSquared + bodyExternal_);
     kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
         return std::array<double, 1>{bodyOfNode_[i] >= 0 ? 0.0 : 0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
     })[0];

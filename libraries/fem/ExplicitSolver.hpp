@@ -208,7 +208,7 @@ private:
 
     SolverState state_;
     NodalVectors internalForce_, couplingForce_, externalForce_, dampingForce_;
-    double bodyDissipation_ = 0;
+    double bodyDissipation_ = 0, bodyOutOfBalance_ = 0, bodyExternal_ = 0, bodyStiffnessQuotient_ = 0, bodyMassQuotient_ = 0;   // per-step scratch of advanceRigidBodies
     ElementResults results_;
     double energyFloor_ = 0;
     double outOfBalance_ = 0, externalNorm_ = 0, kineticGrowth_ = 0;

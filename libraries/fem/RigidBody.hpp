@@ -19,6 +19,9 @@ struct RigidBodyState {
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // at the half step
     Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();   // world frame, at the half step
+    // Internal force and torque of the tied nodes at the last step (adaptive damping's quotient).
+    Eigen::Vector3d previousInternalForce = Eigen::Vector3d::Zero();
+    Eigen::Vector3d previousInternalTorque = Eigen::Vector3d::Zero();
 };
 
 // Rotation matrix exp([w]x) by Rodrigues' formula.

@@ -1,0 +1,74 @@
+// Boundary conditions with exact or classical references.
+//  - Follower pressure: a Neo-Hookean cube (symmetry planes on three faces) under pressure p on the
+//    other three, acting on the current area. Exact: sigma = -p I, so K (J - 1) = -p and every
+//    stretch is J^(1/3) (a dead load on the reference area would give K (J-1) J^(2/3) = -p instead).
+//    Tolerance 1e-6 relative on the stretch.
+//  - Rigid end board: a cantilever (L/h = 20, 40 x 2 x 1) whose tip face is tied to a light rigid
+//    body, loaded through the tied nodes. Euler-Bernoulli: tip slope P L^2 / (2 E I) and deflection
+//    P L^3 / (3 E I); the body's rotation and centre must match within 2%.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "TestSupport.hpp"
+
+namespace softgrain::fem {
+namespace {
+
+TEST(FollowerPressure, HydrostaticCompressionOfNeoHookeanCube)
+{
+    const double side = 0.01;
+    const mesh::HexMesh cube = mesh::boxMesh({0, 0, 0}, {side, side, side}, {2, 2, 2});
+    const NeoHookean material = NeoHookean::fromShearAndPoisson(4.81e4, 0.45);
+    SolverOptions options;
+    options.adaptiveDamping = true;
+    ExplicitSolver solver(cube, material, options);
+    solver.fixNodes(cube.nodesOf("xmin"), {true, false, false});
+    solver.fixNodes(cube.nodesOf("ymin"), {false, true, false});
+    solver.fixNodes(cube.nodesOf("zmin"), {false, false, true});
+    const double pressure = 0.2 * material.bulkModulus;
+    for (const char* face : {"xmax", "ymax", "zmax"})
+        solver.addFollowerPressure(face, [pressure](double t) { return pressure * std::min(1.0, t / 0.02); });
+    double dt = solver.stableTimeStep();
+    for (int n = 0; n < 40000 && (solver.time() < 0.05 || solver.outOfBalanceForce() > 1e-9 * solver.externalForceNorm()); ++n) {
+        if (n % 100 == 0) dt = solver.stableTimeStep();
+        solver.step(dt);
+    }
+    const double stretch = std::cbrt(1.0 - pressure / material.bulkModulus);
+    const auto corner = cube.nodesOf("xmax");
+    for (auto n : corner) EXPECT_NEAR(solver.positions()[n].x(), stretch * side, 1e-6 * side);
+    std::cout << "follower pressure: stretch " << solver.positions()[corner.back()].x() / side << " exact " << stretch << "\n";
+}
+
+TEST(RigidBody, TiedEndBoardFollowsEulerBernoulliTip)
+{
+    const double length = 0.2, height = 0.01, depth = 0.01, young = 1e6;
+    const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {length, height, depth}, {40, 2, 1});
+    SolverOptions options;
+    options.adaptiveDamping = true;
+    ExplicitSolver solver(beam, StVenantKirchhoff::fromYoungAndPoisson(young, 0.3), options);
+    solver.fixNodes(beam.nodesOf("xmin"));
+    const auto tip = beam.nodesOf("xmax");
+    const std::size_t body = solver.tieRigidBody(
+        tip, RigidBodyProperties::box(10.0, {0.001, height, depth}, {length + 0.0005, height / 2, depth / 2}));
+    const double inertia = depth * height * height * height / 12;
+    const double load = 1e-3 * 3 * young * inertia / (length * length);   // tip deflection 1e-3 L
+    solver.addPointLoad(tip, {0, -load / double(tip.size()), 0});
+    const Eigen::Vector3d start = solver.rigidBody(body).centre;
+    const std::int64_t steps = testing::relax(solver, solver.stableTimeStep(), 400000, 1e-6);
+    EXPECT_LT(steps, 400000);
+    const RigidBodyState& board = solver.rigidBody(body);
+    const double slope = -std::atan2(board.rotation(1, 0), board.rotation(0, 0));
+    const double expectedSlope = load * length * length / (2 * young * inertia);
+    const double deflection = -(board.centre - start).y();
+    const double expectedDeflection = load * length * length * length / (3 * young * inertia);
+    std::cout << "rigid end board: slope " << slope << " vs " << expectedSlope << " (" << slope / expectedSlope - 1
+              << "), deflection " << deflection << " vs " << expectedDeflection << " (" << deflection / expectedDeflection - 1 << ")\n";
+    EXPECT_NEAR(slope, expectedSlope, 0.02 * expectedSlope);
+    // The board's centre sits half its thickness beyond the tip; it moves with the tip face centre
+    // plus the rotation's lever (second order here).
+    EXPECT_NEAR(deflection, expectedDeflection, 0.02 * expectedDeflection);
+}
+
+} // namespace
+} // namespace softgrain::fem

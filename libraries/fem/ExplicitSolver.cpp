@@ -635,6 +635,13 @@ void ExplicitSolver::restoreState(const SolverState& state)
         state.rigidBodies.size() != bodies_.size())
         throw std::invalid_argument("restoreState: the state belongs to a different model");
     state_ = state;
+    // Force histories a restart file may not carry: missing ones start from zero, which costs one
+    // step of exactness in the damping-work and adaptive-damping books, nothing in the motion.
+    const std::size_t n = mass_.size();
+    for (NodalVectors* v : {&state_.previousExternalForce, &state_.previousInternalForce, &state_.previousDampingForce})
+        if (v->size() != n) *v = NodalVectors(n);
+    for (auto* v : {&state_.eigenstrainSensitivity, &state_.previousEigenstrain})
+        if (v->size() != mesh_.hexes.size()) v->assign(mesh_.hexes.size(), 0.0);
 }
 
 // ---------------------------------------------------------------- time step

@@ -33,13 +33,17 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" --target demSettlingBenchmark -j2 >/dev/null
 driver=$build/benchmarks/demSettlingBenchmark
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# Waiting threads and ranks yield the core instead of spinning: on a shared machine a spinning
+# waiter stalls the whole team (measured here: 4x slower with OpenMP's default active waiting
+# under a load of 5 on 2 cores). Set OMP_WAIT_POLICY=active on an idle machine.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 input=$here/settling.liggghts.in
 
 liggghtsRun() { # ranks data warmup steps dump log gravity
     local ranks=$1
     local split="-var px 1 -var py 1"
     [ "$ranks" -eq 2 ] && split="-var px 2 -var py 1" # split the wide bed across x
-    mpirun --bind-to none -np "$ranks" liggghts $split -var data "$2" -var warmup "$3" -var steps "$4" \
+    mpirun --bind-to none --mca mpi_yield_when_idle 1 -np "$ranks" liggghts $split -var data "$2" -var warmup "$3" -var steps "$4" \
         -var dump "$5" -var g "$7" -in "$input" -log "$6" -screen none
 }
 loopTime() { grep "Loop time" "$1" | sed -n 2p | awk '{print $4}'; } # the timed run is the second

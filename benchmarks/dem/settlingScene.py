@@ -45,8 +45,10 @@ def read_positions(path):
     if any(l.startswith("ITEM: ATOMS") for l in lines):
         start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
         columns = lines[start].split()[2:]
-        ix, iy, iz = (columns.index(c) for c in ("x", "y", "z"))
-        return [tuple(float(l.split()[c]) for c in (ix, iy, iz)) for l in lines[start + 1:] if l.strip()]
+        ids, ix, iy, iz = (columns.index(c) for c in ("id", "x", "y", "z"))
+        rows = sorted((int(r[ids]), float(r[ix]), float(r[iy]), float(r[iz]))
+                      for r in (l.split() for l in lines[start + 1:] if l.strip()))
+        return [(x, y, z) for _, x, y, z in rows]  # in id order: LIGGGHTS dumps in memory order
     start = next(i for i, l in enumerate(lines) if l.startswith("Atoms"))
     rows = [l.split() for l in lines[start + 1:] if l.strip()]
     return [(float(r[4]), float(r[5]), float(r[6])) for r in rows]

@@ -129,9 +129,10 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards)
         const auto wallContacts = [&](std::size_t i, Vec3& force, Vec3& torque, WallContactScratch& scratch) {
             const Vec3 centre{x[i], y[i], z[i]};
             const double r = radius[i];
-            const Vec3 velocity{vx[i], vy[i], vz[i]}, omega{wx[i], wy[i], wz[i]};
             const auto respond = [&](const Vec3& normal, double overlap, const Vec3& wallVelocity, int wallMaterial,
                                      Vec3& shear) {
+                // Velocities are read only here: most particles touch no wall.
+                const Vec3 velocity{vx[i], vy[i], vz[i]}, omega{wx[i], wy[i], wz[i]};
                 ContactPoint c;
                 c.normal = normal;
                 c.overlap = overlap;

@@ -51,6 +51,7 @@ ControlSettings readControl(const Dictionary& d)
         s.particleStiffnessScaling = q.getPositiveOrDefault("particleStiffnessScaling", 1.0);
         s.membraneDamping = q.getOrDefault<double>("membraneDamping", 0.0);
         s.particleDamping = q.getOrDefault<double>("particleDamping", 0.0);
+        s.kineticDamping = q.getOrDefault<bool>("kineticDamping", false);
         if (s.membraneMassScaling < 1) throw q.error("membraneMassScaling", "expected a factor >= 1 (mass is only ever added)");
         if (s.membraneDamping < 0) throw q.error("membraneDamping", "expected a rate >= 0 (1/s)");
         if (s.particleDamping < 0) throw q.error("particleDamping", "expected a rate >= 0 (1/s)");
@@ -186,6 +187,15 @@ ActuationSettings readActuation(const Dictionary& d)
     if (a.mode != ActuationMode::shrinkage) {
         a.chamber = m.get<int>("chamber");
         if (a.chamber != 1 && a.chamber != 2) throw m.error("chamber", "expected 1 or 2");
+    }
+    if (d.found("tipLoad")) {
+        const Dictionary& t = d.subDict("tipLoad");
+        TipLoad load;
+        load.force = t.get<Eigen::Vector3d>("force");
+        load.startTime = t.get<double>("startTime");
+        load.rampTime = t.getPositive("rampTime");
+        if (load.startTime < 0) throw t.error("startTime", "expected a time >= 0");
+        a.tipLoad = load;
     }
     return a;
 }

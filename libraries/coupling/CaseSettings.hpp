@@ -46,6 +46,7 @@ struct QuasiStaticSettings {
     double particleStiffnessScaling = 1.0;   // multiplies the particle Young's moduli (<= 1)
     double membraneDamping = 0.0;            // mass-proportional, 1/s
     double particleDamping = 0.0;            // global viscous drag on particle velocities, 1/s
+    bool kineticDamping = false;             // membrane dynamic relaxation (stop at kinetic-energy peaks)
 };
 
 struct FailureLimits {
@@ -66,6 +67,14 @@ struct ControlSettings {
 
 enum class ActuationMode { shrinkage, expansion, pneumatic, vacuum };
 
+// An external load on the end board after actuation: the second stage of the bending stiffness
+// probe (the paper's N', Eq. 6), ramped from startTime over rampTime and then held.
+struct TipLoad {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, total
+    double startTime = 0;
+    double rampTime = 0;
+};
+
 struct ActuationSettings {
     ActuationMode mode = ActuationMode::shrinkage;
     std::string modeName = "shrinkage";
@@ -75,6 +84,7 @@ struct ActuationSettings {
     double pressure = 0;               // pneumatic (> 0 inflates) and vacuum (< 0), Pa
     int chamber = 1;                   // expansion, pneumatic, vacuum
     double gamma = 0, temperatureRise = 0;   // as given, for the log
+    std::optional<TipLoad> tipLoad;
 };
 
 // Which face groups do what. The finger's defaults; validation scenes (a plate, a closed box)

@@ -56,6 +56,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.density = settings_.membrane.density * q.membraneMassScaling;
     options.timeStepSafetyFactor = settings_.control.timeStep.femSafetyFactor;
     options.massDamping = q.membraneDamping;
+    options.kineticDamping = q.kineticDamping;
     options.threads = 0;
     fem_ = std::make_unique<fem::ExplicitSolver>(mesh_, settings_.membrane.material, options);
     if (!settings_.boundary.fixedGroup.empty()) fem_->fixNodes(mesh_.nodesOf(settings_.boundary.fixedGroup));
@@ -97,6 +98,15 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
 void CoupledSolver::setUpActuation()
 {
     const auto& a = settings_.actuation;
+    if (a.tipLoad) {
+        const std::string group = settings_.boundary.endBoardGroup.empty() ? "tip" : settings_.boundary.endBoardGroup;
+        const auto nodes = mesh_.nodesOf(group);
+        const TipLoad load = *a.tipLoad;
+        fem_->addPointLoad(nodes, load.force / static_cast<double>(nodes.size()),
+                           [load](double t) { return std::clamp((t - load.startTime) / load.rampTime, 0.0, 1.0); });
+        std::printf("Tip load: (%g %g %g) N on the end board, ramped from t = %g s over %g s\n", load.force.x(), load.force.y(), load.force.z(),
+                    load.startTime, load.rampTime);
+    }
     const fem::RampShape shape = fem::rampLawByName(a.law);
     switch (a.mode) {
     case ActuationMode::shrinkage: {

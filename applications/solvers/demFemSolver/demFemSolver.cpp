@@ -126,8 +126,11 @@ int main(int argc, char* argv[])
         // 3. The quasi-static knobs, stated.
         const auto& q = settings.control.quasiStatic;
         const auto& steps = solver.timeSteps();
-        std::printf("\nTime steps: DEM %.4g s (%.3g of Rayleigh %.4g s), FEM %.4g s (critical %.4g s), %d DEM sub-steps per FEM step\n",
-                    steps.dem, steps.dem / steps.rayleigh, steps.rayleigh, steps.fem, steps.femCritical, steps.subCycles);
+        if (solver.dem().particles().size() > 0)
+            std::printf("\nTime steps: DEM %.4g s (%.3g of Rayleigh %.4g s), FEM %.4g s (critical %.4g s), %d DEM sub-steps per FEM step\n",
+                        steps.dem, steps.dem / steps.rayleigh, steps.rayleigh, steps.fem, steps.femCritical, steps.subCycles);
+        else
+            std::printf("\nTime steps: FEM %.4g s (critical %.4g s); no particles\n", steps.fem, steps.femCritical);
         std::printf("Quasi-static acceleration: actuation in %g s (the paper: 10 s), membrane mass x%g (added %.3g kg), particle density x%g, "
                     "particle stiffness x%g, membrane damping %g 1/s, particle damping %g 1/s\n",
                     settings.actuation.actuationTime, q.membraneMassScaling, solver.fem().addedMass(), q.particleDensityScaling,

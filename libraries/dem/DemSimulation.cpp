@@ -81,8 +81,9 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards)
     if (deterministic) {
         pairTouching_.resize(partner.size());
         pairForce_.resize(partner.size());
-        pairTorqueFirst_.resize(partner.size());
         pairTorqueSecond_.resize(partner.size());
+        rowForce_.resize(n);
+        rowTorque_.resize(n);
     }
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     const bool threaded = n >= settings_.minimumParticlesForThreads;
@@ -189,11 +190,24 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards)
         };
 
         if (deterministic) {
+            // Row i's own share is summed at once (one thread owns the row); what the second
+            // particles of the row receive waits in per-pair buffers for the gather below.
 #pragma omp parallel for schedule(static) if (threaded)
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k)
-                    pairTouching_[k] = pairContact(i, static_cast<std::size_t>(partner[k]), history[k], pairForce_[k],
-                                                   pairTorqueFirst_[k], pairTorqueSecond_[k]);
+            for (std::size_t i = 0; i < n; ++i) {
+                Vec3 force, torque;
+                for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+                    Vec3 pairForce, torqueFirst;
+                    pairTouching_[k] = pairContact(i, static_cast<std::size_t>(partner[k]), history[k], pairForce,
+                                                   torqueFirst, pairTorqueSecond_[k]);
+                    if (pairTouching_[k]) {
+                        force += pairForce;
+                        torque += torqueFirst;
+                        pairForce_[k] = pairForce;
+                    }
+                }
+                rowForce_[i] = force;
+                rowTorque_[i] = torque;
+            }
             const auto transposedStart = neighbours_.transposedStart();
             const auto transposedPair = neighbours_.transposedPair();
 #pragma omp parallel if (threaded)
@@ -201,12 +215,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards)
                 auto& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
                 for (std::size_t i = 0; i < n; ++i) {
-                    Vec3 force, torque;
-                    for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k)
-                        if (pairTouching_[k]) {
-                            force += pairForce_[k];
-                            torque += pairTorqueFirst_[k];
-                        }
+                    Vec3 force = rowForce_[i], torque = rowTorque_[i];
                     for (std::size_t t = transposedStart[i]; t < transposedStart[i + 1]; ++t) {
                         const std::size_t k = transposedPair[t];
                         if (pairTouching_[k]) {

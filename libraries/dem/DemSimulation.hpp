@@ -104,7 +104,8 @@ private:
     std::optional<RadiusGrowth> growth_;
     // Per-pair results of the deterministic mode.
     std::vector<std::uint8_t> pairTouching_;
-    std::vector<Vec3> pairForce_, pairTorqueFirst_, pairTorqueSecond_;
+    std::vector<Vec3> pairForce_, pairTorqueSecond_; // what the second particle of a pair receives
+    std::vector<Vec3> rowForce_, rowTorque_;         // what each particle gets as first of its pairs
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;
     bool forcesCurrent_ = false;

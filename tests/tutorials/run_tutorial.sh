@@ -11,5 +11,6 @@ SOFTGRAIN_TEST=1 ./Allrun
 for log in log.*; do [ -s "$log" ] || { echo "empty $log"; exit 1; }; done
 SOFTGRAIN_TEST=1 ./Allrun | grep -q "already run" || { echo "Allrun reran finished steps"; exit 1; }
 ./Allclean
-diff -r "$project/tutorials/$tutorial" . || { echo "Allclean left files behind"; exit 1; }
+# The shortened run edits dictionaries (setEntry), so compare what files exist, not their text.
+diff <(cd "$project/tutorials/$tutorial" && find . | sort) <(find . | sort) || { echo "Allclean left files behind"; exit 1; }
 echo "tutorial $tutorial: OK"

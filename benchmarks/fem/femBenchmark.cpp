@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 
 #include <omp.h>
@@ -24,7 +25,19 @@ using namespace softgrain;
 
 namespace {
 
-double hexStepsPerSecond(const mesh::HexMesh& mesh, fem::Formulation formulation, int threads, int steps,
+struct Throughput {
+    double perWallSecond;   // hexahedron-steps per second of wall time
+    double perCpuSecond;    // per second of CPU time summed over all threads (robust on a shared machine)
+};
+
+double processCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+Throughput hexStepsPerSecond(const mesh::HexMesh& mesh, fem::Formulation formulation, int threads, int steps,
                          const std::string& fixedGroup, const std::string& pressureGroup)
 {
     fem::SolverOptions options;
@@ -36,12 +49,16 @@ double hexStepsPerSecond(const mesh::HexMesh& mesh, fem::Formulation formulation
     solver.addFollowerPressure(pressureGroup, [](double t) { return 1e3 * std::min(1.0, t / 1e-3); });
     const double dt = 0.9 * solver.elementTimeStepEstimate();
     for (int n = 0; n < 20; ++n) solver.step(dt);
-    double best = 0;
+    Throughput best{0, 0};
     for (int run = 0; run < 2; ++run) {
         const auto start = std::chrono::steady_clock::now();
+        const double cpuStart = processCpuSeconds();
         for (int n = 0; n < steps; ++n) solver.step(dt);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        best = std::max(best, double(mesh.hexes.size()) * steps / seconds);
+        const double cpu = processCpuSeconds() - cpuStart;
+        const double work = double(mesh.hexes.size()) * steps;
+        best.perWallSecond = std::max(best.perWallSecond, work / seconds);
+        best.perCpuSecond = std::max(best.perCpuSecond, work / cpu);
     }
     return best;
 }
@@ -122,10 +139,13 @@ int main(int argc, char** argv)
         std::fclose(f);
     }
     std::printf("# load average before the runs: %.2f (the machine may be shared)\n", load[0]);
-    std::printf("# formulation  hexSteps/s(1 thread)  hexSteps/s(%d threads)  speed-up\n", threads);
+    std::printf("# hexahedron-steps per second: wall (1 thread), per CPU-second (1 thread), wall (%d threads), per CPU-second\n"
+                "# (%d threads), wall speed-up, CPU efficiency of %d threads (per-CPU-second ratio)\n", threads, threads, threads);
     for (auto formulation : {fem::Formulation::onePointHourglass, fem::Formulation::fBar, fem::Formulation::fullIntegration}) {
-        const double one = hexStepsPerSecond(mesh, formulation, 1, steps, fixedGroup, pressureGroup);
-        const double many = hexStepsPerSecond(mesh, formulation, threads, steps, fixedGroup, pressureGroup);
-        std::printf("%-18s %12.4g %12.4g %8.3f\n", std::string(fem::nameOf(formulation)).c_str(), one, many, many / one);
+        const Throughput one = hexStepsPerSecond(mesh, formulation, 1, steps, fixedGroup, pressureGroup);
+        const Throughput many = hexStepsPerSecond(mesh, formulation, threads, steps, fixedGroup, pressureGroup);
+        std::printf("%-18s %10.4g %10.4g %10.4g %10.4g %7.3f %7.3f\n", std::string(fem::nameOf(formulation)).c_str(), one.perWallSecond,
+                    one.perCpuSecond, many.perWallSecond, many.perCpuSecond, many.perWallSecond / one.perWallSecond,
+                    many.perCpuSecond / one.perCpuSecond);
     }
 }

@@ -5,6 +5,7 @@
 // 10% below runs 40000 steps with the energy balance inside the 5% default tolerance.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "TestSupport.hpp"
@@ -60,7 +61,42 @@ TEST_P(StabilityLimit, TwentyPercentAboveStopsTenPercentBelowRuns)
 
 INSTANTIATE_TEST_SUITE_P(Formulations, StabilityLimit,
                          ::testing::Combine(::testing::Values(Formulation::onePointHourglass, Formulation::fBar),
-                                            ::testing::Values(0.3, 0.49)));
+                                            ::testing::Values(0.3, 0.49)),
+                         [](const auto& info) {
+                             return std::string(nameOf(std::get<0>(info.param))) + "_nu" +
+                                    std::to_string(int(std::round(1000 * std::get<1>(info.param))));
+                         });
+
+// Mass scaling to a target step: elements below it get heavier, the added mass is reported, and
+// the per-element estimate reaches the target.
+TEST(MassScaling, ReachesTargetStepAndReportsAddedMass)
+{
+    const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.04, 0.04, 0.002}, {8, 8, 2});   // 1 mm thick cells
+    SolverOptions plain;
+    const ExplicitSolver reference(plate, NeoHookean::fromShearAndPoisson(4.81e4, 0.48), plain);
+    SolverOptions scaled;
+    scaled.massScalingTargetStep = 2.0 * reference.elementTimeStepEstimate();
+    const ExplicitSolver solver(plate, NeoHookean::fromShearAndPoisson(4.81e4, 0.48), scaled);
+    EXPECT_NEAR(solver.elementTimeStepEstimate(), scaled.massScalingTargetStep, 1e-9 * scaled.massScalingTargetStep);
+    // Every element is below the target, so the mass grows by the factor 2^2.
+    EXPECT_NEAR(solver.addedMass(), 3.0 * reference.totalMass(), 1e-9 * reference.totalMass());
+    EXPECT_NEAR(solver.totalMass(), 4.0 * reference.totalMass(), 1e-9 * reference.totalMass());
+}
+
+// Viscous hourglass control dissipates (never adds) energy and the account still balances.
+TEST(ViscousHourglass, DissipatesAndBalances)
+{
+    static const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, kCells);
+    SolverOptions options;
+    options.hourglass = {HourglassType::viscous, 0.1};
+    ExplicitSolver solver(beam, NeoHookean::fromYoungAndPoisson(1e6, 0.45), options);
+    solver.fixNodes(beam.nodesOf("xmin"));
+    solver.addSurfaceTraction("xmax", {0, -2e3, 1e3});
+    const double dt = solver.stableTimeStep();
+    for (int n = 0; n < 5000; ++n) solver.step(dt);
+    EXPECT_GT(solver.energy().hourglassDissipation, 0.0);
+    EXPECT_LT(solver.energy().relativeBalanceError(), 0.05);
+}
 
 // The per-element estimate is reported against the exact limit (documented, not a pass/fail
 // claim beyond its sign): it is not a bound, which is why criticalTimeStep() calibrates it.

@@ -6,6 +6,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <stdexcept>
 
 namespace softgrain::dem {
@@ -33,6 +35,7 @@ std::size_t DemSimulation::addPlaneWall(const PlaneWall& wall)
         throw std::length_error("DEM: at most 32 plane walls");
     planes_.push_back(wall);
     planeShear_.emplace_back(particles_.size());
+    contactSearchStale_ = true; // its candidates are found at the next rebuild
     forcesCurrent_ = false;
     return planes_.size() - 1;
 }
@@ -53,6 +56,12 @@ void DemSimulation::updateContactSearch()
     // The candidates stay complete while particle and node motions each stay below skin/2.
     for (const auto& mesh : meshes_)
         rebuild = rebuild || mesh.wall.largestNodeDisplacementSinceBuild() > 0.5 * settings_.skin;
+    // A plane may be moved or turned by its velocity or by the caller.
+    for (std::size_t w = 0; w < planes_.size(); ++w) {
+        const PlaneWall& built = planesAtBuild_[w];
+        rebuild = rebuild || std::abs(dot(planes_[w].point - built.point, built.normal)) > 0.5 * settings_.skin ||
+                  squaredNorm(planes_[w].normal - built.normal) > 0.0;
+    }
     if (!rebuild)
         return;
     neighbours_.rebuild(particles_);
@@ -61,6 +70,14 @@ void DemSimulation::updateContactSearch()
     for (auto& shear : planeShear_)
         shear.resize(particles_.size());
     planeTouching_.resize(particles_.size(), 0);
+    // Candidate planes of each particle: within radius + skin now, hence still the only ones it
+    // can touch until the next rebuild (particle and plane each move less than skin/2).
+    planeCandidates_.assign(particles_.size(), 0);
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+            if (planes_[w].signedDistance(particles_.position(i)) < particles_.radius[i] + settings_.skin)
+                planeCandidates_[i] |= std::uint32_t{1} << w;
+    planesAtBuild_ = planes_;
     contactSearchStale_ = false;
 }
 
@@ -153,7 +170,8 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards)
             // One bit per plane marks a live spring, so that particles away from the planes touch
             // no spring memory at all.
             std::uint32_t& touching = planeTouching_[i];
-            for (std::size_t w = 0; w < planes_.size(); ++w) {
+            for (std::uint32_t candidates = planeCandidates_[i]; candidates != 0; candidates &= candidates - 1) {
+                const auto w = static_cast<std::size_t>(std::countr_zero(candidates));
                 const PlaneWall& plane = planes_[w];
                 const std::uint32_t bit = std::uint32_t{1} << w;
                 const double gap = plane.signedDistance(centre);

@@ -100,6 +100,8 @@ private:
     std::vector<PlaneWall> planes_;
     std::vector<std::vector<Vec3>> planeShear_; // [plane][particle]
     std::vector<std::uint32_t> planeTouching_;  // bit w: particle touches plane w
+    std::vector<std::uint32_t> planeCandidates_; // bit w: plane w within radius + skin at the last build
+    std::vector<PlaneWall> planesAtBuild_;
     std::vector<MeshWall> meshes_;
     std::optional<RadiusGrowth> growth_;
     // Per-pair results of the deterministic mode.

@@ -18,7 +18,10 @@ CaseLock::CaseLock(const std::filesystem::path& caseRoot, const std::string& app
             const std::string text = std::to_string(::getpid()) + " " + application + "\n";
             const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
             ::close(fd);
-            if (!written) throw InputError({file_.string(), 0}, "", "cannot write the case lock (disk full?)");
+            if (!written) {
+                ::unlink(file_.c_str());   // an empty lock would name no holder
+                throw InputError({file_.string(), 0}, "", "cannot write the case lock (disk full?)");
+            }
             return;
         }
         if (errno != EEXIST) throw InputError({file_.string(), 0}, "", "cannot create the case lock (is the case writable?)");

@@ -25,11 +25,11 @@ public:
         std::string line;
         while (std::getline(in_, line)) {
             ++line_;
-            if (line.empty() || line[0] == '#') {
-                if (line_ == 1 && line.find("softgrain " + kind) == std::string::npos)
-                    throw InputError({name_, 1}, "", "expected the header '# softgrain " + kind + " 1', found '" + line + "'");
-                continue;
-            }
+            // The first line must be the header, also when it is not a comment at all (a bare
+            // count first would otherwise be read as a file of another kind or version).
+            if (line_ == 1 && (line.empty() || line[0] != '#' || line.find("softgrain " + kind) == std::string::npos))
+                throw InputError({name_, 1}, "", "expected the header '# softgrain " + kind + " 1', found '" + line + "'");
+            if (line.empty() || line[0] == '#') continue;
             std::istringstream items(line);
             long long n = -1;
             if (!(items >> n) || n < 0) throw InputError({name_, line_}, "", "expected the " + kind + " count, found '" + line + "'");

@@ -40,7 +40,11 @@ public:
     template <class T> T read(const std::string& what)
     {
         T value{};
-        if (!(items_ >> value)) throw error("expected " + what + " in '" + text_ + "'");
+        if (!(items_ >> value)) {
+            // A short last line is what a cut-off file looks like: say so.
+            const bool lastLine = in_.eof() || in_.peek() == std::char_traits<char>::eof();
+            throw error("expected " + what + " in '" + text_ + "'" + (lastLine ? ": the file ends on this line (truncated?)" : ""));
+        }
         return value;
     }
     std::string readQuoted()

@@ -9,6 +9,7 @@
 //
 // Usage
 //     gripperMesh [-case DIR]
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -29,6 +30,13 @@ int main(int argc, char* argv[])
 
         // 1. Geometry and resolution.
         const auto dict = core::Dictionary::readFile(theCase.system("gripperMeshDict"));
+        // Every entry has a default (the paper's finger), but an empty file is a mistake (a file
+        // truncated or not yet written), not a request for the defaults.
+        const auto keywords = dict.keywords();
+        if (std::none_of(keywords.begin(), keywords.end(), [](const std::string& k) { return k != "FoamFile"; }))
+            throw core::InputError({theCase.system("gripperMeshDict").string(), 0}, "",
+                                   "the dictionary is empty; expected the geometry (variant, a1, a2, t0, t1, t2, b, L) and the resolution "
+                                   "(elementSize, wallCells, refinement), as in tutorials/shrinkage/dualChamber/system/gripperMeshDict");
         const auto geometry = mesh::GripperGeometry::read(dict);
         dict.checkAllRead();
         std::printf("Geometry (%s): a1 = %g, a2 = %g, t0 = %g, t1 = %g, t2 = %g, b = %g, L = %g m\n", toString(geometry.variant).c_str(),

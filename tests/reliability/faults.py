@@ -1,0 +1,244 @@
+#!/usr/bin/python3
+"""Faults during a demFemSolver run on a tiny case (coarse mesh, 16 hand-written particles).
+
+  faults.py --app NAME=PATH ... sigtermRestart      WORK
+  faults.py --app NAME=PATH ... secondSolverRefused WORK
+  faults.py --app NAME=PATH ... fullDisk            WORK   (skips, exit 77, without a tmpfs)
+
+sigtermRestart: SIGTERM while the solver is in its time loop makes it write the current state
+    as a complete time directory and exit 0; `demFemSolver -latestTime` then starts from that
+    directory and runs on to endTime.
+secondSolverRefused: while one solver holds the case lock, a second one on the same case exits 1
+    naming the first one's process and writes nothing; a lock left by a dead process is taken over.
+fullDisk: the case on a small tmpfs that is full but for less room than one time directory: the
+    solver stops with a non-zero exit and a message saying the disk may be full, the last good
+    time directory is untouched (same bytes), and no half-written directory is left visible.
+
+Every wait below is for an event (a line of output, a process exit) with a generous limit as a
+guard against a hang; nothing asserts on how long anything took.
+"""
+import hashlib
+import os
+import re
+import selectors
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+sys.dont_write_bytecode = True   # no __pycache__ in the source tree
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import reliability as rel  # noqa: E402  (the base case and its editing helpers)
+
+SKIP = 77
+GUARD = 120  # s: the longest any single wait may take before the test calls it a hang
+
+
+def fail(message: str) -> None:
+    print("FAILED: " + message)
+    sys.exit(1)
+
+
+def check(condition: bool, message: str) -> None:
+    if not condition:
+        fail(message)
+    print("ok: " + message)
+
+
+def make_case(apps: dict, directory: Path, end_time: str, write_interval: str) -> None:
+    """The reliability base case with the given times and a progress line every 0.1 s."""
+    rel.setup(apps, directory)
+    rel.set_value(rel.CONTROL, "endTime", end_time)(directory)
+    rel.set_value(rel.CONTROL, "writeInterval", write_interval)(directory)
+    rel.set_value(rel.CONTROL, "progressInterval", "0.1")(directory)
+
+
+def start_solver(apps: dict, case: Path, *args: str) -> subprocess.Popen:
+    return subprocess.Popen([apps["demFemSolver"], "-case", str(case), *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+
+
+def wait_for_line(process: subprocess.Popen, pattern: str) -> str:
+    """Reads the solver's stdout until a line matches; returns what was read."""
+    seen = ""
+    selector = selectors.DefaultSelector()
+    selector.register(process.stdout, selectors.EVENT_READ)
+    deadline = time.monotonic() + GUARD
+    while time.monotonic() < deadline:
+        if not selector.select(timeout=1.0):
+            if process.poll() is not None:
+                break
+            continue
+        line = process.stdout.readline()
+        if not line:
+            break
+        seen += line
+        if re.search(pattern, line):
+            return seen
+    process.kill()
+    out, err = process.communicate()
+    fail(f"no line matching {pattern!r} from demFemSolver (exit {process.returncode}):\n{seen}{out}\n{err}")
+    return seen
+
+
+def time_directories(case: Path) -> list[str]:
+    names = []
+    for p in case.iterdir():
+        try:
+            float(p.name)
+            names.append(p.name)
+        except ValueError:
+            pass
+    return sorted(names, key=float)
+
+
+def check_complete(case: Path, name: str, particles: int) -> None:
+    """A time directory holds every file of a restart, each with its header and row count."""
+    directory = case / name
+    for f in ("particles", "membrane", "fem.state", "solverState"):
+        check((directory / f).is_file() and (directory / f).stat().st_size > 0, f"{name}/{f} exists and is not empty")
+    lines = (directory / "particles").read_text().split("\n")
+    check(lines[0] == "# softgrain particles 1" and int(lines[2]) == particles and len([l for l in lines[3:] if l.strip()]) == particles,
+          f"{name}/particles has its header and {particles} rows")
+    membrane = (directory / "membrane").read_text().split("\n")
+    count = int(membrane[2])
+    check(membrane[0] == "# softgrain membrane 1" and len([l for l in membrane[3:] if l.strip()]) == count,
+          f"{name}/membrane has its header and {count} rows")
+    check(re.search(r"^time\s+\S+;", (directory / "solverState").read_text(), re.M) is not None, f"{name}/solverState has its time")
+    hidden = [p.name for p in case.iterdir() if p.name.startswith(".") and ".writing-" in p.name]
+    check(not hidden, "no half-written (hidden) time directory is left")
+
+
+def sigterm_restart(apps: dict, work: Path) -> None:
+    case = work / "sigtermRestart"
+    make_case(apps, case, "1", "0.5")   # far longer than the test lets it run
+    solver = start_solver(apps, case)
+    wait_for_line(solver, r"^t = ")     # in the time loop
+    solver.send_signal(signal.SIGTERM)
+    out, err = solver.communicate(timeout=GUARD)
+    print(out[-2000:], err)
+    check(solver.returncode == 0, f"SIGTERM: exit status 0 (got {solver.returncode})")
+    stopped = re.search(r"Stopped by signal 15 at t = \S+ s; wrote time directory (\S+)\.", out)
+    check(stopped is not None, "SIGTERM: the solver says it stopped and which time directory it wrote")
+    name = stopped.group(1)
+    check(name in time_directories(case) and float(name) > 0, f"SIGTERM: time directory {name} exists")
+    check_complete(case, name, 16)
+    check(not (case / ".softgrain.lock").exists(), "SIGTERM: the case lock is released")
+
+    # Restart from it and run a little further.
+    rel.set_value(rel.CONTROL, "endTime", repr(float(name) + 0.001))(case)
+    rel.set_value(rel.CONTROL, "writeInterval", "0.001")(case)
+    restart = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    print(restart.stdout[-2000:], restart.stderr)
+    check(restart.returncode == 0, f"-latestTime: exit status 0 (got {restart.returncode})")
+    check(f"Starting from time {name}:" in restart.stdout, f"-latestTime: starts from {name}")
+    check(f"Restarted the membrane from {name}/fem.state" in restart.stdout, "-latestTime: restores the membrane state")
+    latest = time_directories(case)[-1]
+    check(float(latest) > float(name), f"-latestTime: wrote a later time directory ({latest})")
+    check_complete(case, latest, 16)
+
+
+def second_solver_refused(apps: dict, work: Path) -> None:
+    case = work / "secondSolverRefused"
+    make_case(apps, case, "1", "0.5")
+    first = start_solver(apps, case)
+    wait_for_line(first, r"^t = ")      # the lock is taken before anything is read
+    before = time_directories(case)
+    second = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    print(second.stderr)
+    check(second.returncode == 1, f"second solver: exit status 1 (got {second.returncode})")
+    check(f"the case is in use by demFemSolver (process {first.pid})" in second.stderr,
+          "second solver: the message names the lock holder and its process")
+    check(".softgrain.lock" in second.stderr, "second solver: the message names the lock file")
+    check(first.poll() is None, "the first solver still runs")
+    first.send_signal(signal.SIGTERM)
+    first.communicate(timeout=GUARD)
+    check(first.returncode == 0, "the first solver stops cleanly on SIGTERM")
+    check(set(before) <= set(time_directories(case)), "the second solver removed nothing")
+    check(not (case / ".softgrain.lock").exists(), "the lock is released when the first solver ends")
+
+    # A lock whose process is gone (killed) is stale: the next solver takes it over.
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    (case / ".softgrain.lock").write_text(f"{dead.pid} demFemSolver\n")
+    rel.set_value(rel.CONTROL, "endTime", "0.001")(case)
+    rel.set_value(rel.CONTROL, "writeInterval", "0.001")(case)
+    shutil.rmtree(case / time_directories(case)[-1]) if len(time_directories(case)) > 1 else None
+    third = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    print(third.stdout[-1000:], third.stderr)
+    check(third.returncode == 0, f"a stale lock (dead process {dead.pid}) is taken over (exit {third.returncode})")
+
+
+def digest(directory: Path) -> dict:
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(directory.iterdir())}
+
+
+def full_disk(apps: dict, work: Path) -> None:
+    mount_point = work / "fullDisk"
+    if mount_point.exists():
+        subprocess.run(["umount", str(mount_point)], capture_output=True)
+        shutil.rmtree(mount_point, ignore_errors=True)
+    mount_point.mkdir(parents=True)
+    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=32m", "tmpfs", str(mount_point)], capture_output=True, text=True)
+    if mounted.returncode != 0:
+        print(f"SKIPPED: cannot mount a tmpfs (needs root): {mounted.stderr.strip()}")
+        sys.exit(SKIP)
+    try:
+        case = mount_point / "case"
+        make_case(apps, case, "0.001", "0.001")
+        first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+        check(first.returncode == 0, f"the first run (to t = 0.001) succeeds (exit {first.returncode}): {first.stderr}")
+        good = "0.001"
+        check_complete(case, good, 16)
+        before = digest(case / good)
+        size = sum((case / good / f).stat().st_size for f in before)
+
+        # Fill the disk, then free less room than one time directory needs (but a few pages, so
+        # that the case lock itself can still be written).
+        filler = mount_point / "filler"
+        with open(filler, "wb") as f:
+            try:
+                while True:
+                    f.write(b"\0" * 65536)
+                    f.flush()
+            except OSError:
+                pass
+        room = min(size // 2, 64 * 1024)
+        check(room >= 16 * 1024, f"a time directory ({size} bytes) is larger than the room left ({room} bytes)")
+        os.truncate(filler, max(0, filler.stat().st_size - room))
+
+        rel.set_value(rel.CONTROL, "endTime", "0.002")(case)
+        second = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+        print(second.stdout[-1500:], second.stderr)
+        check(second.returncode not in (0,) and second.returncode > 0, f"full disk: a non-zero exit, not a signal (got {second.returncode})")
+        check("disk full?" in second.stderr, "full disk: the message says the disk may be full")
+        check(f"The last good time directory is {good}." in second.stderr, f"full disk: the message names the last good time {good}")
+        check(time_directories(case)[-1] == good, f"full disk: no later time directory appeared after {good}")
+        check(digest(case / good) == before, f"full disk: {good} is byte for byte what it was")
+        hidden = [p.name for p in case.iterdir() if p.name.startswith(".") and (".writing-" in p.name or ".tmp-" in p.name)]
+        check(not hidden, f"full disk: no half-written file or directory is left ({hidden})")
+        check(not (case / ".softgrain.lock").exists(), "full disk: the case lock is released")
+    finally:
+        subprocess.run(["umount", str(mount_point)], capture_output=True)
+
+
+def main(argv: list[str]) -> int:
+    apps = {}
+    while len(argv) >= 2 and argv[0] == "--app":
+        name, path = argv[1].split("=", 1)
+        apps[name] = path
+        argv = argv[2:]
+    if len(argv) != 2:
+        print(__doc__)
+        return 2
+    work = Path(argv[1])
+    work.mkdir(parents=True, exist_ok=True)
+    {"sigtermRestart": sigterm_restart, "secondSolverRefused": second_solver_refused, "fullDisk": full_disk}[argv[0]](apps, work)
+    print("OK")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

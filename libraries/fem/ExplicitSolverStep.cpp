@@ -1,0 +1,338 @@
+// ExplicitSolver, part 2: the central-difference step, rigid bodies, health checks, restart.
+#include "fem/ExplicitSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <omp.h>
+
+#include "fem/NodalAccess.hpp"
+#include "fem/ParallelReduce.hpp"
+
+namespace softgrain::fem {
+
+using namespace detail;
+
+// ---------------------------------------------------------------- the step
+
+void ExplicitSolver::checkElements(double dt) const
+{
+    std::size_t worst = 0;
+    for (std::size_t e = 1; e < results_.minJacobian.size(); ++e)
+        if (!(results_.minJacobian[e] >= results_.minJacobian[worst])) worst = e;
+    const double J = results_.minJacobian[worst];
+    if (J > 0) return;
+    std::ostringstream msg;
+    msg << "inverted element " << worst << " (det F = " << J << ") at step " << state_.stepCount << ", t = " << state_.time << " s";
+    // An unstable step grows the highest modes several-fold per step, so it often folds an
+    // element before the balance error crosses its tolerance: report it as what it is.
+    const EnergyAccount& e = state_.energy;
+    const bool growing = e.scale() >= energyFloor_ &&
+                         (e.relativeBalanceError() > 0.1 * options_.energyBalanceTolerance || kineticGrowth_ > 4.0);
+    if (growing) {
+        msg << " while the energy was growing out of balance (balance error " << 100 * e.relativeBalanceError()
+            << "%, kinetic energy x" << kineticGrowth_ << " in one step). The time step " << dt
+            << " s is likely above the stability limit (estimate " << criticalTimeStep() << " s): use stableTimeStep()";
+        throw InstabilityError(msg.str());
+    }
+    msg << ": the mesh folded; reduce the load rate or the time step, or refine the mesh";
+    throw InvertedElementError(msg.str());
+}
+
+void ExplicitSolver::checkEnergy(double dt) const
+{
+    const EnergyAccount& e = state_.energy;
+    const double values[] = {e.internal, e.hourglass, e.kinetic, e.externalWork, e.eigenstrainWork, e.damping};
+    const bool finite = std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); });
+    if (finite && (e.scale() < energyFloor_ || e.relativeBalanceError() <= options_.energyBalanceTolerance)) return;
+    std::ostringstream msg;
+    msg << "unstable run stopped at step " << state_.stepCount << ", t = " << state_.time << " s: ";
+    if (!finite)
+        msg << "an energy is not finite (NaN or infinity)";
+    else
+        msg << "energy balance error " << e.balanceError() << " J is " << 100 * e.relativeBalanceError() << "% of the energy scale "
+            << e.scale() << " J (tolerance " << 100 * options_.energyBalanceTolerance << "%)";
+    msg << "; kinetic " << e.kinetic << " J, internal " << e.internal << " J, external work " << e.externalWork
+        << " J. The time step " << dt << " s is likely above the stability limit (estimate " << criticalTimeStep()
+        << " s): use stableTimeStep()";
+    throw InstabilityError(msg.str());
+}
+
+double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool first, double& kineticAtStep)
+{
+    kineticAtStep = 0;
+    double kinetic = 0;
+    const double alpha = dampingCoefficient();
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const TiedBody& body = bodies_[b];
+        RigidBodyState& s = state_.rigidBodies[b];
+        Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+        Eigen::Vector3d applied = Eigen::Vector3d::Zero();
+        for (auto n : body.nodes) {
+            const Eigen::Vector3d f = externalForce_[n] - internalForce_[n];
+            force += f;
+            applied += externalForce_[n];
+            torque += (state_.position[n] - s.centre).cross(f);
+        }
+        // Underwood's quotient, rigid-body part: increment times change of the internal force.
+        Eigen::Vector3d internalForce = Eigen::Vector3d::Zero(), internalTorque = Eigen::Vector3d::Zero();
+        for (auto n : body.nodes) {
+            internalForce += internalForce_[n];
+            internalTorque += (state_.position[n] - s.centre).cross(internalForce_[n]);
+        }
+        if (!first) {
+            const Eigen::Vector3d move = state_.previousStep * s.velocity, turn = state_.previousStep * s.angularVelocity;
+            bodyStiffnessQuotient_ += move.dot(internalForce - s.previousInternalForce) + turn.dot(internalTorque - s.previousInternalTorque);
+            bodyMassQuotient_ += body.mass * move.squaredNorm() + turn.dot(s.rotation * body.inertia * s.rotation.transpose() * turn);
+        }
+        s.previousInternalForce = internalForce;
+        s.previousInternalTorque = internalTorque;
+        // The body's net force is its out-of-balance in a quasi-static run.
+        bodyOutOfBalance_ += force.squaredNorm();
+        bodyExternal_ += applied.squaredNorm();
+        const Eigen::Matrix3d inertiaWorld = s.rotation * body.inertia * s.rotation.transpose();
+        const double damp = 0.5 * alpha * dtAverage;
+        s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
+        const Eigen::Vector3d oldVelocity = s.velocity, oldAngular = s.angularVelocity;
+        const Eigen::Vector3d gyroscopic = s.angularVelocity.cross(inertiaWorld * s.angularVelocity);
+        s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopic)) / (1 + damp);
+        const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;
+        const Eigen::Vector3d wBefore = first ? (2.0 * oldAngular - s.angularVelocity).eval() : oldAngular;
+        kineticAtStep += 0.5 * body.mass * vBefore.dot(s.velocity) + 0.5 * wBefore.dot(inertiaWorld * s.angularVelocity);
+        // Damping dissipation of the body, midpoint rule (the nodes use the exact trapezoidal form).
+        const Eigen::Vector3d vMid = 0.5 * (oldVelocity + s.velocity), wMid = 0.5 * (oldAngular + s.angularVelocity);
+        bodyDissipation_ += alpha * dtAverage * (body.mass * vMid.squaredNorm() + wMid.dot(inertiaWorld * wMid));
+        s.centre += dt * s.velocity;
+        s.rotation = rotationFromVector(dt * s.angularVelocity) * s.rotation;
+        kinetic += 0.5 * body.mass * s.velocity.squaredNorm() + 0.5 * s.angularVelocity.dot(inertiaWorld * s.angularVelocity);
+    }
+    return kinetic;
+}
+
+double ExplicitSolver::bodyKineticStoppable(const std::vector<RigidBodyState>& atStart) const
+{
+    // 1/2 v_(n-1/2) M v_(n+1/2) of the rigid bodies (state_ holds the new half-step velocities).
+    double kinetic = 0;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const RigidBodyState& before = atStart[b];
+        const RigidBodyState& after = state_.rigidBodies[b];
+        const Eigen::Matrix3d inertiaWorld = before.rotation * bodies_[b].inertia * before.rotation.transpose();
+        kinetic += 0.5 * bodies_[b].mass * before.velocity.dot(after.velocity) +
+                   0.5 * before.angularVelocity.dot(inertiaWorld * after.angularVelocity);
+    }
+    return kinetic;
+}
+
+void ExplicitSolver::step(double dt)
+{
+    if (!(dt > 0)) throw std::invalid_argument("ExplicitSolver::step: the time step must be positive");
+    const double t = state_.time;
+    const std::size_t nNodes = mass_.size();
+    const std::size_t nElements = mesh_.hexes.size();
+    const int threads = threadCount();
+    const bool first = state_.stepCount == 0;
+    const double dtAverage = first ? 0.5 * dt : 0.5 * (state_.previousStep + dt);
+    const double dtPrevious = first ? 0.0 : state_.previousStep;
+
+    // 1. Eigenstrain and internal forces at t_n.
+    for (std::size_t e = 0; e < nElements; ++e) {
+        const int h = eigenstrainOfElement_[e];
+        elementEigenstrain_[e] = h >= 0 ? eigenstrainHistories_[h].strainAt(t) : 0.0;
+    }
+    computeInternalForces(state_.position, state_.velocity, state_.elementRotation, internalForce_, &results_);
+    checkElements(dt);
+    assembleExternalForces(t);
+
+    NodalVectors& x = state_.position;
+    NodalVectors& v = state_.velocity;
+    const NodalVectors& fint = internalForce_;
+    NodalVectors& fext = externalForce_;
+    const NodalVectors& fprev = state_.previousExternalForce;
+    const double alpha = dampingCoefficient();
+    const double damp = 0.5 * alpha * dtAverage;
+
+    // 2. Work of the external forces over [t_(n-1), t_n] (trapezoidal, with the reactions of the
+    //    prescribed components added to fext below), and velocities of the free nodes.
+    std::vector<double> prescribedVelocity(constraints_.size());
+    for (std::size_t k = 0; k < constraints_.size(); ++k) {
+        const Constraint& c = constraints_[k];
+        const double reference = c.component == 0 ? mesh_.nodes.x[c.node] : (c.component == 1 ? mesh_.nodes.y[c.node] : mesh_.nodes.z[c.node]);
+        const double current = component(x, c.node, c.component);
+        const double target = c.displacement ? reference + (*c.displacement)(t + dt) : current;
+        const double vOld = component(v, c.node, c.component);
+        const double vNew = (target - current) / dt;
+        prescribedVelocity[k] = vNew;
+        const double m = mass_[c.node];
+        // The reaction R that satisfies m (vNew - vOld)/dt_avg = fext + R - fint - alpha m v_avg.
+        component(fext, c.node, c.component) = m * (vNew - vOld) / dtAverage + alpha * m * 0.5 * (vNew + vOld) +
+                                               component(fint, c.node, c.component);
+    }
+    // Kinetic energy at t_n as 1/2 v_(n-1/2) M v_(n+1/2): with it the discrete energy of central
+    // differences is exactly conserved for a linear system at any stable step (the product of the
+    // half-step velocities is the integrator's own invariant), so a balance error means instability
+    // or nonlinearity, not the high-frequency noise a sudden load excites near the limit.
+    const NodalVectors& fintPrevious = state_.previousInternalForce;
+    const NodalVectors& dampingPrevious = state_.previousDampingForce;
+    NodalVectors& dampingNow = dampingForce_;
+    const std::array<double, 8> workAndDamping = deterministicSum<8>(nNodes, threads, [&](std::size_t i) {
+        const Eigen::Vector3d old = v[i];
+        const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
+        if (bodyOfNode_[i] >= 0) return std::array<double, 8>{work, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        const double m = mass_[i];
+        Eigen::Vector3d residual = fext[i] - fint[i];
+        Eigen::Vector3d applied = fext[i];
+        for (int c = 0; c < 3; ++c)
+            if (constrained_[i] & (1u << c)) residual(c) = applied(c) = 0.0;
+        const Eigen::Vector3d accel = (fext[i] - fint[i]) / m;
+        const Eigen::Vector3d updated = ((1 - damp) * old + dtAverage * accel) / (1 + damp);
+        v.x[i] = updated.x();
+        v.y[i] = updated.y();
+        v.z[i] = updated.z();
+        // The damping force -alpha m v_n, v_n = (v_(n-1/2) + v_(n+1/2)) / 2, is what the update above
+        // applied; its work is booked like the external forces' (trapezoidal over [t_(n-1), t_n]).
+        const Eigen::Vector3d dampingForce = -alpha * m * 0.5 * (old + updated);
+        const double dampingWork = 0.5 * dtPrevious * (dampingPrevious[i] + dampingForce).dot(old);
+        dampingNow.x[i] = dampingForce.x();
+        dampingNow.y[i] = dampingForce.y();
+        dampingNow.z[i] = dampingForce.z();
+        // At the first step v_(-1/2) is the fictitious 2 v_0 - v_(1/2) of the half-step start.
+        const Eigen::Vector3d before = first ? (2.0 * old - updated).eval() : old;
+        const Eigen::Vector3d products = 0.5 * m * before.cwiseProduct(updated);
+        double freeKinetic = 0;   // of the components kinetic damping may stop
+        for (int c = 0; c < 3; ++c)
+            if (!(constrained_[i] & (1u << c))) freeKinetic += products(c);
+        // Underwood's Rayleigh quotient of the last increment: dx.K dx ~ dx.(fint_n - fint_(n-1)).
+        const Eigen::Vector3d increment = dtPrevious * old;
+        const Eigen::Vector3d stiffnessTimesIncrement = fint[i] - fintPrevious[i];
+        return std::array<double, 8>{work, -dampingWork, residual.squaredNorm(),
+                                     applied.squaredNorm(), products.sum(), freeKinetic,
+                                     increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm()};
+    });
+    for (std::size_t k = 0; k < constraints_.size(); ++k)
+        component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
+
+    // 3. Rigid bodies (their nodes' forces go to them).
+    const std::vector<RigidBodyState> bodiesAtStart = state_.rigidBodies;
+    double bodyKineticAtStep = 0;
+    bodyOutOfBalance_ = bodyExternal_ = bodyStiffnessQuotient_ = bodyMassQuotient_ = 0;
+    double kineticHalf = advanceRigidBodies(dtAverage, dt, first, bodyKineticAtStep);
+    // Adaptive dynamic relaxation: critical damping 2 omega of the mode the structure now moves in
+    // (late in a relaxation, the slowest one), used from the next step on.
+    // A quotient above (2/dt)^2 is no mode of the mesh (the forces changed for another reason,
+    // e.g. a jump in eigenstrain or load) and is ignored.
+    const double stiffnessQuotient = workAndDamping[6] + bodyStiffnessQuotient_;
+    const double massQuotient = workAndDamping[7] + bodyMassQuotient_;
+    if (options_.adaptiveDamping && massQuotient > 0 && stiffnessQuotient > 0) {
+        const double omegaSquared = stiffnessQuotient / massQuotient;
+        if (omegaSquared * dt * dt < 4.0) state_.adaptiveDamping = 2.0 * std::sqrt(omegaSquared);
+    }
+    double outOfBalanceSquared = workAndDamping[2], externalSquared = workAndDamping[3];
+    outOfBalance_ = std::sqrt(outOfBalanceSquared + bodyOutOfBalance_);
+    externalNorm_ = std::sqrt(externalSquared + bodyExternal_);
+    kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
+        return std::array<double, 1>{bodyOfNode_[i] >= 0 ? 0.0 : 0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
+    })[0];
+
+    // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
+    //    structure is near a static equilibrium; all free motion is stopped there.
+    double dissipated = workAndDamping[1] + state_.pendingDissipation + bodyDissipation_;
+    bodyDissipation_ = 0;
+    state_.pendingDissipation = 0;
+    // Stopping the motion changes the integrator's energy by minus the kinetic product
+    // 1/2 v_(n-1/2) M v_(n+1/2), which is negative when high modes dominate near the step limit:
+    // stop only when it removes energy, or the damping would pump the highest modes.
+    const double stoppable = workAndDamping[5] + bodyKineticStoppable(bodiesAtStart);
+    if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic && stoppable > 0) {
+        // The kinetic energy of t_n is still on the books at t_n; from t_(n+1) on it is dissipated.
+        state_.pendingDissipation = stoppable;
+        kineticHalf = 0;
+        for (std::size_t i = 0; i < nNodes; ++i) {
+            if (bodyOfNode_[i] >= 0) continue;
+            for (int c = 0; c < 3; ++c)
+                if (!(constrained_[i] & (1u << c))) component(v, i, c) = 0.0;
+        }
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            state_.rigidBodies[b] = bodiesAtStart[b];
+            state_.rigidBodies[b].velocity.setZero();
+            state_.rigidBodies[b].angularVelocity.setZero();
+        }
+    }
+
+    // 5. Positions at t_(n+1).
+#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
+    for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
+        if (bodyOfNode_[i] >= 0) continue;
+        x.x[i] += dt * v.x[i];
+        x.y[i] += dt * v.y[i];
+        x.z[i] += dt * v.z[i];
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const TiedBody& body = bodies_[b];
+        const RigidBodyState& s = state_.rigidBodies[b];
+        for (std::size_t k = 0; k < body.nodes.size(); ++k) {
+            const auto n = body.nodes[k];
+            const Eigen::Vector3d moved = s.centre + s.rotation * body.offsets[k];
+            v.x[n] = (moved.x() - x.x[n]) / dt;
+            v.y[n] = (moved.y() - x.y[n]) / dt;
+            v.z[n] = (moved.z() - x.z[n]) / dt;
+            x.x[n] = moved.x();
+            x.y[n] = moved.y();
+            x.z[n] = moved.z();
+        }
+    }
+
+    // 6. Energy account at t_n.
+    EnergyAccount& energy = state_.energy;
+    const std::array<double, 4> elementSums = deterministicSum<4>(nElements, threads, [&](std::size_t e) {
+        const double eigenWork = 0.5 * (state_.eigenstrainSensitivity[e] + results_.eigenstrainSensitivity[e]) *
+                                 (elementEigenstrain_[e] - state_.previousEigenstrain[e]);
+        return std::array<double, 4>{results_.strainEnergy[e], results_.hourglassEnergy[e], results_.hourglassPower[e], eigenWork};
+    });
+    energy.internal = elementSums[0];
+    energy.hourglass = elementSums[1];
+    energy.hourglassDissipation += elementSums[2] * dtAverage;
+    energy.eigenstrainWork += elementSums[3];
+    energy.externalWork += workAndDamping[0];
+    energy.damping += dissipated;
+    const double previousStepKinetic = energy.kinetic;
+    energy.kinetic = workAndDamping[4] + bodyKineticAtStep;
+    kineticGrowth_ = std::abs(previousStepKinetic) > 0 ? std::abs(energy.kinetic / previousStepKinetic) : 0.0;
+    if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
+
+    std::swap(state_.previousDampingForce, dampingForce_);
+    state_.previousInternalForce.x = fint.x;
+    state_.previousInternalForce.y = fint.y;
+    state_.previousInternalForce.z = fint.z;
+    state_.previousExternalForce.x = fext.x;
+    state_.previousExternalForce.y = fext.y;
+    state_.previousExternalForce.z = fext.z;
+    state_.eigenstrainSensitivity = results_.eigenstrainSensitivity;
+    state_.previousEigenstrain = elementEigenstrain_;
+    state_.previousKinetic = kineticHalf;
+    state_.previousStep = dt;
+    state_.time = t + dt;
+    ++state_.stepCount;
+    couplingForce_.setZero();
+    checkEnergy(dt);
+}
+
+void ExplicitSolver::restoreState(const SolverState& state)
+{
+    if (state.position.size() != mass_.size() || state.elementRotation.size() != mesh_.hexes.size() ||
+        state.rigidBodies.size() != bodies_.size())
+        throw std::invalid_argument("restoreState: the state belongs to a different model");
+    state_ = state;
+    // Force histories a restart file may not carry: missing ones start from zero, which costs one
+    // step of exactness in the damping-work and adaptive-damping books, nothing in the motion.
+    const std::size_t n = mass_.size();
+    for (NodalVectors* v : {&state_.previousExternalForce, &state_.previousInternalForce, &state_.previousDampingForce})
+        if (v->size() != n) *v = NodalVectors(n);
+    for (auto* v : {&state_.eigenstrainSensitivity, &state_.previousEigenstrain})
+        if (v->size() != mesh_.hexes.size()) v->assign(mesh_.hexes.size(), 0.0);
+}
+
+} // namespace softgrain::fem

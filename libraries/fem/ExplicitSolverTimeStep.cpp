@@ -1,0 +1,95 @@
+// ExplicitSolver, part 3: the stable time step (element estimate, power iteration).
+#include "fem/ExplicitSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <omp.h>
+
+#include "fem/NodalAccess.hpp"
+
+namespace softgrain::fem {
+
+using namespace detail;
+
+// ---------------------------------------------------------------- time step
+
+double ExplicitSolver::elementTimeStepEstimate() const
+{
+    const double pWave = moduli_.pWave();
+    const std::int64_t n = std::int64_t(mesh_.hexes.size());
+    double smallest = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : smallest) num_threads(threadCount()) if (n >= kParallelThreshold)
+    for (std::int64_t e = 0; e < n; ++e) {
+        const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
+        const double volume = uniformGradient(xe).volume;
+        const double length = volume / largestFaceArea(xe);
+        smallest = std::min(smallest, length / std::sqrt(pWave / elementDensity_[e]));
+    }
+    return smallest;
+}
+
+double ExplicitSolver::criticalTimeStep() const
+{
+    const double elementEstimate = elementTimeStepEstimate();
+    if (calibratedCriticalStep_ == 0) {
+        calibratedCriticalStep_ = criticalTimeStepByPowerIteration();
+        calibrationElementEstimate_ = elementEstimate;
+    }
+    return calibratedCriticalStep_ * elementEstimate / calibrationElementEstimate_;
+}
+
+double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
+{
+    const std::size_t n = mass_.size();
+    const NodalVectors& x0 = state_.position;
+    // Characteristic length for the finite-difference step.
+    double lengthScale = 0;
+    for (std::size_t i = 0; i < n; ++i) lengthScale = std::max(lengthScale, (x0[i] - x0[0]).norm());
+    NodalVectors u(n), xp(n), xm(n), fp(n), fm(n);
+    NodalVectors zeroVelocity(n);
+    // Deterministic start vector.
+    for (std::size_t i = 0; i < n; ++i) {
+        u.x[i] = std::sin(1.0 + 12.9898 * i);
+        u.y[i] = std::sin(2.0 + 78.233 * i);
+        u.z[i] = std::sin(3.0 + 37.719 * i);
+    }
+    auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)); };
+    double lambda = 0;
+    for (int it = 0; it < iterations; ++it) {
+        // Normalise in the mass norm.
+        double norm = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                if (!freeMask(i, c)) component(u, i, c) = 0;
+                norm += mass_[i] * component(u, i, c) * component(u, i, c);
+            }
+        norm = std::sqrt(norm);
+        const double h = 1e-7 * lengthScale;
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                component(u, i, c) /= norm;
+                component(xp, i, c) = component(x0, i, c) + h * component(u, i, c);
+                component(xm, i, c) = component(x0, i, c) - h * component(u, i, c);
+            }
+        auto rotations = state_.elementRotation;
+        computeInternalForces(xp, zeroVelocity, rotations, fp, nullptr);
+        rotations = state_.elementRotation;
+        computeInternalForces(xm, zeroVelocity, rotations, fm, nullptr);
+        // K u = (f(x + h u) - f(x - h u)) / 2h; Rayleigh quotient u.Ku (u is M-normalised).
+        lambda = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                const double ku = (component(fp, i, c) - component(fm, i, c)) / (2 * h);
+                lambda += component(u, i, c) * ku;
+                component(u, i, c) = ku / mass_[i];
+            }
+    }
+    return 2.0 / std::sqrt(lambda);
+}
+
+} // namespace softgrain::fem

@@ -178,6 +178,10 @@ void CoupledSolver::chooseTimeSteps()
 bool CoupledSolver::updateTimeSteps()
 {
     const double stable = fem_->stableTimeStep();
+    if (!(stable > 0) || !std::isfinite(stable))
+        throw SimulationFailure("the membrane's stable time step is " + std::to_string(stable) + " s at t = " + std::to_string(time())
+                                + " s: an element has collapsed or inverted. The load is too large for the membrane (actuation pressure or strain), "
+                                  "or the run is not quasi-static (a longer actuationTime, more membraneDamping)");
     if (steps_.fem <= stable) return false;
     // A margin, so that the step is not cut again at every check while the mesh keeps shrinking.
     steps_.fem = 0.9 * stable;

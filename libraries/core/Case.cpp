@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <unistd.h>
 
@@ -62,9 +64,47 @@ std::string Case::timeName(double value)
     return buffer;
 }
 
+namespace {
+
+// What a writer killed inside writeTime (SIGKILL, power loss) leaves: `.<name>.writing-<pid>`, an
+// incomplete copy, is removed; `.<name>.previous-<pid>` is the last complete <name> when the kill
+// fell between writeTime's two renames, and goes back into place where <name> is missing.
+// Leftovers of a process that still runs are not touched.
+void recoverInterruptedWrites(const std::filesystem::path& root)
+{
+    namespace fs = std::filesystem;
+    struct Leftover { fs::path path; fs::path target; bool previous; };
+    std::vector<Leftover> leftovers;
+    std::error_code ec;
+    for (const auto& item : fs::directory_iterator(root, ec)) {
+        const std::string file = item.path().filename().string();
+        if (file.size() < 2 || file[0] != '.') continue;
+        for (const std::string marker : {".writing-", ".previous-"}) {
+            const auto at = file.rfind(marker);
+            if (at == std::string::npos || at < 2) continue;
+            long pid = 0;
+            const char* first = file.data() + at + marker.size();
+            const char* last = file.data() + file.size();
+            const auto [end, error] = std::from_chars(first, last, pid);
+            if (error != std::errc() || end != last || pid <= 0) continue;
+            if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) continue;   // its writer runs
+            leftovers.push_back({item.path(), root / file.substr(1, at - 1), marker == ".previous-"});
+        }
+    }
+    // Restore first, so that a stale partial copy of the same name never wins over it.
+    std::stable_partition(leftovers.begin(), leftovers.end(), [](const Leftover& l) { return l.previous; });
+    for (const auto& l : leftovers) {
+        if (l.previous && !fs::exists(l.target, ec)) fs::rename(l.path, l.target, ec);
+        else fs::remove_all(l.path, ec);
+    }
+}
+
+} // namespace
+
 void Case::writeTime(const std::string& name, const std::function<void(const std::filesystem::path&)>& write) const
 {
     namespace fs = std::filesystem;
+    recoverInterruptedWrites(root_);
     const std::string tag = std::to_string(::getpid());
     const fs::path target = root_ / name;
     const fs::path temporary = root_ / ("." + name + ".writing-" + tag);

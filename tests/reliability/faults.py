@@ -2,12 +2,15 @@
 """Faults during a demFemSolver run on a tiny case (coarse mesh, 16 hand-written particles).
 
   faults.py --app NAME=PATH ... sigtermRestart      WORK
+  faults.py --app NAME=PATH ... sigkillRestart      WORK
   faults.py --app NAME=PATH ... secondSolverRefused WORK
   faults.py --app NAME=PATH ... fullDisk            WORK   (skips, exit 77, without a tmpfs)
 
 sigtermRestart: SIGTERM while the solver is in its time loop makes it write the current state
     as a complete time directory and exit 0; `demFemSolver -latestTime` then starts from that
     directory and runs on to endTime.
+sigkillRestart: SIGKILL at four moments of a run that writes a time directory every few steps:
+    every visible time directory stays complete, and -latestTime restarts from the newest.
 secondSolverRefused: while one solver holds the case lock, a second one on the same case exits 1
     naming the first one's process and writes nothing; a lock left by a dead process is taken over.
 fullDisk: the case on a small tmpfs that is full but for less room than one time directory: the
@@ -94,7 +97,7 @@ def time_directories(case: Path) -> list[str]:
     return sorted(names, key=float)
 
 
-def check_complete(case: Path, name: str, particles: int) -> None:
+def check_complete(case: Path, name: str, particles: int, allow_hidden: bool = False) -> None:
     """A time directory holds every file of a restart, each with its header and row count."""
     directory = case / name
     for f in ("particles", "membrane", "fem.state", "solverState"):
@@ -107,8 +110,9 @@ def check_complete(case: Path, name: str, particles: int) -> None:
     check(membrane[0] == "# softgrain membrane 1" and len([l for l in membrane[3:] if l.strip()]) == count,
           f"{name}/membrane has its header and {count} rows")
     check(re.search(r"^time\s+\S+;", (directory / "solverState").read_text(), re.M) is not None, f"{name}/solverState has its time")
-    hidden = [p.name for p in case.iterdir() if p.name.startswith(".") and ".writing-" in p.name]
-    check(not hidden, "no half-written (hidden) time directory is left")
+    if not allow_hidden:   # a SIGKILL inside a write leaves one, hidden; the next write removes it
+        hidden = [p.name for p in case.iterdir() if p.name.startswith(".") and ".writing-" in p.name]
+        check(not hidden, "no half-written (hidden) time directory is left")
 
 
 def sigterm_restart(apps: dict, work: Path) -> None:
@@ -169,6 +173,54 @@ def second_solver_refused(apps: dict, work: Path) -> None:
     third = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
     print(third.stdout[-1000:], third.stderr)
     check(third.returncode == 0, f"a stale lock (dead process {dead.pid}) is taken over (exit {third.returncode})")
+
+
+def sigkill_restart(apps: dict, work: Path) -> None:
+    """SIGKILL at several moments of a run that writes often; after each kill every visible time
+    directory is complete and `-latestTime` restarts from the newest one. The kill moments are
+    drawn from a fixed seed (a short random delay after a progress or 'Wrote' line), so that some
+    land inside a write; what is checked holds wherever they land."""
+    import random
+    chooser = random.Random(8)
+    case = work / "sigkillRestart"
+    make_case(apps, case, "1", "0.0002")   # a time directory every few FEM steps
+    for attempt in range(4):
+        solver = start_solver(apps, case, "-latestTime") if attempt else start_solver(apps, case)
+        wait_for_line(solver, r"^(t = |Wrote time directory)")
+        time.sleep(chooser.uniform(0.0, 0.05))   # where the kill lands; nothing is asserted on time
+        solver.kill()
+        solver.communicate(timeout=GUARD)
+        check(solver.returncode == -signal.SIGKILL, f"kill {attempt + 1}: the solver died of SIGKILL")
+        times = time_directories(case)
+        check(len(times) >= 1, f"kill {attempt + 1}: time directories {times[:3]}...{times[-3:]}")
+        for name in times[1:]:
+            check_complete(case, name, 16, allow_hidden=True)
+    # What a kill inside writeTime leaves, planted so that it is there whatever the kills hit: a
+    # partial copy (.<t>.writing-<pid>) and, for a kill between its two renames, the complete old
+    # directory moved aside (.<t>.previous-<pid>) with <t> itself missing. The next write removes
+    # the first and puts the second back.
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    partial = case / f".0.0001.writing-{dead.pid}"
+    partial.mkdir()
+    (partial / "particles").write_text("# softgrain particles 1\n16\n1 0 0.002")
+    aside_name = time_directories(case)[1]
+    aside = case / f".{aside_name}.previous-{dead.pid}"
+    (case / aside_name).rename(aside)
+    # The lock of the killed process is stale; the restart takes it over and finishes a short run.
+    latest = time_directories(case)[-1]
+    rel.set_value(rel.CONTROL, "endTime", repr(float(latest) + 0.0005))(case)
+    finish = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    print(finish.stdout[-1500:], finish.stderr)
+    check(finish.returncode == 0, f"restart after the kills: exit status 0 (got {finish.returncode})")
+    check(f"Starting from time {latest}:" in finish.stdout, f"restart after the kills: starts from {latest}")
+    check(float(time_directories(case)[-1]) > float(latest), "restart after the kills: writes on")
+    check_complete(case, time_directories(case)[-1], 16)
+    check(not partial.exists(), f"restart after the kills: the partial copy {partial.name} is removed")
+    check(not aside.exists() and aside_name in time_directories(case), f"restart after the kills: {aside_name} is back in place")
+    check_complete(case, aside_name, 16)
+    leftovers = [p.name for p in case.iterdir() if ".writing-" in p.name or ".previous-" in p.name]
+    check(not leftovers, f"restart after the kills: no leftover of an interrupted write ({leftovers})")
 
 
 def digest(directory: Path) -> dict:
@@ -235,7 +287,8 @@ def main(argv: list[str]) -> int:
         return 2
     work = Path(argv[1])
     work.mkdir(parents=True, exist_ok=True)
-    {"sigtermRestart": sigterm_restart, "secondSolverRefused": second_solver_refused, "fullDisk": full_disk}[argv[0]](apps, work)
+    {"sigtermRestart": sigterm_restart, "sigkillRestart": sigkill_restart, "secondSolverRefused": second_solver_refused,
+     "fullDisk": full_disk}[argv[0]](apps, work)
     print("OK")
     return 0
 

@@ -15,3 +15,15 @@ gtest_discover_tests(postProcessingTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINAR
 add_test(NAME postProcessing.caseToVTKReadBack
          COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_read_back.py $<TARGET_FILE:gripperMesh> $<TARGET_FILE:caseToVTK>
                  ${CMAKE_CURRENT_BINARY_DIR}/caseToVTKReadBack)
+
+# bendingStiffness: the measurement, its input errors, and the second stage through demFemSolver
+# on a FEM-only cantilever against beam theory (about 30 s of one core).
+add_executable(bendingStiffnessTests SyntheticCase.cpp BendingStiffnessTest.cpp)
+target_link_libraries(bendingStiffnessTests PRIVATE softgrain::postProcessing GTest::gtest_main)
+target_compile_definitions(bendingStiffnessTests PRIVATE
+  GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>"
+  DEM_FEM_SOLVER_EXE="$<TARGET_FILE:demFemSolver>"
+  BENDING_STIFFNESS_EXE="$<TARGET_FILE:bendingStiffness>")
+add_dependencies(bendingStiffnessTests gripperMesh demFemSolver bendingStiffness)
+gtest_discover_tests(bendingStiffnessTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -1,0 +1,315 @@
+// bendingStiffness: the actuated finger's bending stiffness S_a = N' z' / (phi_max - phi') (Eq. 6).
+//
+// Description
+//     The second stage of the paper's Sec. 2.1: from an actuated time directory <t> (default the
+//     latest), prepares a probe case postProcessing/bendingStiffness/<t>/probe/ (a copy of the
+//     case's system/, constant/ and <t>/), adds a tip load to its constant/actuationProperties
+//     (tipLoad { force; startTime <t>; rampTime; }), sets its controlDict to start at <t> and
+//     end after the ramp and a hold, and runs demFemSolver there (log: probe/log.demFemSolver).
+//     The case itself is not touched. Then, at every probe time, measures the load, the tip
+//     displacement, phi_max and the signed tip angle phi, writes
+//     postProcessing/bendingStiffness/<t>/bendingStiffness.dat and prints S_a from the last
+//     probe time in N m/rad and N m/deg. Definitions: libraries/postProcessing/BendingStiffness.hpp
+//     and docs/postProcessing.md.
+//
+//     system/bendingStiffnessDict:
+//         load          0.05;           // N' (N), magnitude of the tip load
+//         direction     opposeBending;  // opposeBending (default) | (x y z): the load's direction
+//         rampTime      1;              // s, linear ramp from <t>
+//         holdTime      0.5;            // s, load held before the measurement
+//         writeInterval 0.1;            // s, probe time directories (default rampTime / 10)
+//         quasiStatic   { membraneDamping 40; kineticDamping yes; }   // optional: replaces
+//                                       // these entries of controlDict's quasiStatic in the probe
+//
+// Usage
+//     bendingStiffness [-case DIR] [-time T | -latestTime] [-load N] [-direction '(x y z)']
+//                      [-solver PATH] [-overwrite]
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Application.hpp"
+#include "core/Dictionary.hpp"
+#include "core/InputError.hpp"
+#include "postProcessing/BendingStiffness.hpp"
+#include "postProcessing/MembraneSeries.hpp"
+#include "postProcessing/ResultTable.hpp"
+
+extern char** environ;
+
+using namespace softgrain;
+using namespace softgrain::postProcessing;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+const std::vector<std::string> kQuasiStaticKeywords{"membraneMassScaling", "particleDensityScaling", "particleStiffnessScaling",
+                                                    "membraneDamping", "particleDamping", "kineticDamping"};
+
+struct ProbeSettings {
+    double load = 0;                          // N
+    std::optional<Eigen::Vector3d> direction; // empty: oppose the bending
+    double rampTime = 0, holdTime = 0, writeInterval = 0;
+    std::vector<std::pair<std::string, std::string>> quasiStatic;   // keyword, value text
+};
+
+std::string valueText(const core::Entry& e)
+{
+    std::string text;
+    for (const auto& t : e.value) text += (text.empty() || text.back() == '(' || t.text == ")" ? "" : " ") + t.text;
+    return text;
+}
+
+std::string number(double v)
+{
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+
+std::string vectorText(const Eigen::Vector3d& v) { return "(" + number(v.x()) + " " + number(v.y()) + " " + number(v.z()) + ")"; }
+
+Eigen::Vector3d parseDirection(const std::string& text, const core::SourceLocation& where)
+{
+    const auto d = core::Dictionary::parse("direction " + text + ";", where.file);
+    return d.get<Eigen::Vector3d>("direction");
+}
+
+ProbeSettings readSettings(const core::Case& theCase, const core::ArgList& args)
+{
+    const auto file = theCase.system("bendingStiffnessDict");
+    if (!fs::exists(file)) throw core::InputError({file.string(), 0}, "", "missing: the probe's load, rampTime and holdTime are read from it");
+    const auto dict = core::Dictionary::readFile(file);
+    ProbeSettings s;
+    s.load = args.found("load") ? args.getDouble("load") : dict.getPositive("load");
+    if (args.found("load")) dict.allowUnread("load");
+    if (!(s.load > 0)) throw core::InputError({"command line", 0}, "-load", "expected a positive load magnitude N' in N");
+    if (args.found("direction")) {
+        s.direction = parseDirection(args.get("direction"), {"command line", 0});
+        dict.allowUnread("direction");
+    } else if (dict.found("direction")) {
+        const auto& e = dict.entry("direction");
+        if (!(e.value.size() == 1 && e.value.front().text == "opposeBending")) s.direction = dict.get<Eigen::Vector3d>("direction");
+    }
+    if (s.direction && !(s.direction->norm() > 0))
+        throw core::InputError({file.string(), 0}, "direction", "expected a non-zero vector (or opposeBending)");
+    if (s.direction) *s.direction = s.direction->normalized();
+    s.rampTime = dict.getPositive("rampTime");
+    s.holdTime = dict.getPositive("holdTime");
+    s.writeInterval = dict.getPositiveOrDefault("writeInterval", s.rampTime / 10);
+    if (dict.found("quasiStatic")) {
+        const auto& q = dict.subDict("quasiStatic");
+        for (const auto& keyword : q.keywords()) {
+            if (std::find(kQuasiStaticKeywords.begin(), kQuasiStaticKeywords.end(), keyword) == kQuasiStaticKeywords.end()) {
+                std::string valid;
+                for (const auto& k : kQuasiStaticKeywords) valid += " " + k;
+                throw q.error(keyword, "not a quasiStatic entry of controlDict; valid:" + valid);
+            }
+            s.quasiStatic.emplace_back(keyword, valueText(q.entry(keyword)));
+        }
+    }
+    dict.checkAllRead();
+    return s;
+}
+
+// Copies system/, constant/ and the start time directory into the probe case and sets its
+// dictionaries (through the dictionary writer, as setDict does).
+void prepareProbe(const core::Case& theCase, const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& force,
+                  const ProbeSettings& s)
+{
+    fs::create_directories(probe);
+    for (const char* dir : {"system", "constant"}) fs::copy(theCase.root() / dir, probe / dir, fs::copy_options::recursive);
+    fs::copy(theCase.time(start.name), probe / start.name, fs::copy_options::recursive);
+
+    const core::Case probeCase(probe);
+    auto control = core::Dictionary::readFile(probeCase.system("controlDict"));
+    control.set("startFrom", "startTime");
+    control.set("startTime", start.name);
+    control.set("endTime", number(start.value + s.rampTime + s.holdTime));
+    control.set("writeInterval", number(s.writeInterval));
+    if (!s.quasiStatic.empty()) {
+        auto& q = control.setSubDict("quasiStatic");
+        for (const auto& [keyword, value] : s.quasiStatic) q.set(keyword, value);
+    }
+    control.writeFile(probeCase.system("controlDict"), "controlDict");
+
+    auto actuation = core::Dictionary::readFile(probeCase.constant("actuationProperties"));
+    if (actuation.remove("tipLoad")) std::printf("Note: the case's tipLoad is replaced by the probe's in the probe case\n");
+    auto& tip = actuation.setSubDict("tipLoad");
+    tip.set("force", vectorText(force));
+    tip.set("startTime", start.name);
+    tip.set("rampTime", number(s.rampTime));
+    actuation.writeFile(probeCase.constant("actuationProperties"), "actuationProperties");
+    if (actuation.found("actuationTime") && actuation.get<double>("actuationTime") > start.value * (1 + 1e-9))
+        std::printf("Note: time %s is before the end of the actuation (actuationTime %g s): the actuation goes on during the probe\n",
+                    start.name.c_str(), actuation.get<double>("actuationTime"));
+}
+
+// The solver: -solver PATH, else demFemSolver next to this executable, else on PATH.
+std::string solverExecutable(const core::ArgList& args)
+{
+    if (args.found("solver")) return args.get("solver");
+    std::error_code ec;
+    const auto self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto sibling = self.parent_path() / "demFemSolver";
+        if (fs::exists(sibling)) return sibling.string();
+    }
+    return "demFemSolver";
+}
+
+// Runs `solver -case probe` with stdout and stderr into probe/log.demFemSolver; returns its exit
+// status (127 when it could not be started).
+class SpawnActions {
+public:
+    SpawnActions() { posix_spawn_file_actions_init(&actions_); }
+    ~SpawnActions() { posix_spawn_file_actions_destroy(&actions_); }
+    SpawnActions(const SpawnActions&) = delete;
+    SpawnActions& operator=(const SpawnActions&) = delete;
+    posix_spawn_file_actions_t* get() { return &actions_; }
+
+private:
+    posix_spawn_file_actions_t actions_;
+};
+
+int runSolver(const std::string& solver, const fs::path& probe, const fs::path& log)
+{
+    SpawnActions actions;
+    posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
+    std::string program = solver, caseOption = "-case", caseDir = probe.string();
+    std::array<char*, 4> argv{program.data(), caseOption.data(), caseDir.data(), nullptr};
+    pid_t pid = 0;
+    if (posix_spawnp(&pid, program.c_str(), actions.get(), nullptr, argv.data(), environ) != 0) return 127;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return 127;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    const core::AppInfo info{"bendingStiffness",
+                             "Bending stiffness S_a = N' z' / (phi_max - phi') (Eq. 6): runs a tip-load probe through demFemSolver from an actuated time.",
+                             {{"load", "N", "tip load magnitude N' (overrides bendingStiffnessDict's load)"},
+                              {"direction", "(x y z)", "tip load direction (overrides bendingStiffnessDict; default: oppose the bending)"},
+                              {"solver", "PATH", "demFemSolver executable (default: next to this one, else on PATH)"},
+                              {"overwrite", "", "replace an existing postProcessing/bendingStiffness/<startTime>/ result and probe"}},
+                             true};
+    return core::runApplication(argc, argv, info, [](const core::ArgList& args) {
+        const core::Case theCase(args.casePath());
+        const auto mesh = readCaseMesh(theCase, {"tip", "fixed"});
+        const ProbeSettings settings = readSettings(theCase, args);
+
+        // 1. The actuated start time (one time; default the latest).
+        std::vector<core::TimeDirectory> selected;
+        if (args.found("time")) selected = args.selectTimes(theCase);
+        else if (const auto latest = theCase.latestTime()) selected = {*latest};
+        else throw core::InputError({theCase.root().string(), 0}, "", "no time directory: run demFemSolver (the actuation) first");
+        if (selected.size() != 1)
+            throw core::InputError({"command line", 0}, "-time", "select exactly one actuated time directory (" + std::to_string(selected.size()) + " selected)");
+        const core::TimeDirectory start = selected.front();
+        if (!fs::exists(theCase.time(start.name) / "membrane"))
+            throw core::InputError({(theCase.time(start.name) / "membrane").string(), 0}, "", "missing: the probe starts from an actuated state written by demFemSolver");
+
+        // 2. The load's direction and the bending sense it opposes.
+        const auto startState = readMembraneAt(theCase, start, mesh);
+        const BendingState plusX = BendingMeasurement(mesh, 1.0).measure(startState.position);
+        Eigen::Vector3d direction;
+        if (settings.direction) direction = *settings.direction;
+        else {
+            const double length = plusX.tipHeight + plusX.displacement.z();
+            if (std::abs(plusX.phiTip) < 1e-6 && std::abs(plusX.displacement.x()) < 1e-9 * length)
+                throw core::InputError({theCase.system("bendingStiffnessDict").string(), 0}, "direction",
+                                       "the finger is straight at time " + start.name + ": give the load's direction, e.g. (1 0 0)");
+            direction = Eigen::Vector3d(plusX.phiTip > 0 ? -1.0 : 1.0, 0, 0);
+        }
+        if (std::abs(direction.x()) < 1e-12)
+            throw core::InputError({theCase.system("bendingStiffnessDict").string(), 0}, "direction",
+                                   "the load has no x component: it does not bend the finger in its bending plane x-z");
+        const double sense = direction.x() > 0 ? -1.0 : 1.0;   // the bending sense the load turns back
+        const Eigen::Vector3d force = settings.load * direction;
+        const BendingMeasurement bending(mesh, sense);
+
+        // 3. Result folder and probe case.
+        const std::array<std::string, 2> files{"bendingStiffness.dat", "probe"};
+        const bool overwrite = args.found("overwrite");
+        const auto directory = resultDirectory(theCase, "bendingStiffness", start.name, files, overwrite);
+        const fs::path probe = directory / "probe";
+        // Prepared under a hidden name and renamed into place: a probe folder that exists is complete.
+        const fs::path preparing = directory / ".probe.preparing";
+        fs::remove_all(preparing);
+        try {
+            prepareProbe(theCase, preparing, start, force, settings);
+        } catch (...) {
+            fs::remove_all(preparing);
+            throw;
+        }
+        if (overwrite) fs::remove_all(probe);
+        fs::rename(preparing, probe);
+        const fs::path log = probe / "log.demFemSolver";
+        const std::string solver = solverExecutable(args);
+        std::printf("Probe case %s: tip load (%g %g %g) N from t = %s s over %g s, held %g s\n", probe.string().c_str(), force.x(), force.y(),
+                    force.z(), start.name.c_str(), settings.rampTime, settings.holdTime);
+        std::printf("Running %s -case %s (log: %s)\n", solver.c_str(), probe.string().c_str(), log.string().c_str());
+        std::fflush(stdout);
+        const int status = runSolver(solver, probe, log);
+        if (status != 0)
+            throw std::runtime_error("demFemSolver exited with status " + std::to_string(status) + " on the probe case; see " + log.string());
+
+        // 4. The load-deflection curve at every probe time.
+        const core::Case probeCase(probe);
+        std::vector<core::TimeDirectory> probeTimes;
+        for (const auto& t : probeCase.times())
+            if (t.value >= start.value - 1e-12 && fs::exists(probeCase.time(t.name) / "membrane")) probeTimes.push_back(t);
+        if (probeTimes.size() < 2) throw std::runtime_error("the probe wrote no time directory after " + start.name + "; see " + log.string());
+        ResultTable table({"bendingStiffness: load-deflection curve of the tip-load probe from time " + start.name + " (docs/postProcessing.md)",
+                           "load = N' clamp((t - t0)/rampTime, 0, 1), force direction " + vectorText(direction),
+                           "delta = tip face centre displacement from constant/membrane.msh; phi_max unsigned as tipDisplacement",
+                           "phi = signed tip-segment angle, positive in the bending sense the load turns back; z' = z_fixed - z_tip"},
+                          {{"time", "s"}, {"load", "N"}, {"delta_x", "m"}, {"delta_z", "m"}, {"phi_max", "deg"}, {"phi", "deg"}, {"zPrime", "m"}});
+        BendingState before, last, previous;
+        for (std::size_t i = 0; i < probeTimes.size(); ++i) {
+            const auto& t = probeTimes[i];
+            const auto state = bending.measure(readMembraneAt(probeCase, t, mesh).position);
+            if (i == 0) before = state;
+            previous = last;
+            last = state;
+            const double load = settings.load * rampFactor(t.value, start.value, settings.rampTime);
+            const std::array<double, 7> row{t.value, load, state.displacement.x(), state.displacement.z(), state.phiMax, state.phiTip, state.tipHeight};
+            table.addRow(row);
+            std::printf("Time = %s  load = %.6g N  delta = (%.6g %.6g) m  phi = %.6g deg\n", t.name.c_str(), load, row[2], row[3], row[5]);
+        }
+        const double endTime = probeTimes.back().value;
+        if (endTime < start.value + settings.rampTime + settings.holdTime - 1e-9 * (settings.rampTime + settings.holdTime))
+            throw std::runtime_error("the probe stopped at t = " + probeTimes.back().name + " s, before the end of the hold; see " + log.string());
+        const double stiffness = bendingStiffness(settings.load, last.tipHeight, before.phiTip * kDegree, last.phiTip * kDegree);
+        const double turn = before.phiTip - last.phiTip, lastChange = previous.phiTip - last.phiTip;
+        table.write(directory / files[0]);
+
+        std::printf("\nBefore the load (time %s): phi = %.9g deg, phi_max = %.9g deg\n", start.name.c_str(), before.phiTip, before.phiMax);
+        std::printf("After the load (time %s): phi' = %.9g deg, z' = %.9g m, delta_x = %.9g m\n", probeTimes.back().name.c_str(), last.phiTip,
+                    last.tipHeight, last.displacement.x());
+        std::printf("Convergence: the tip angle changed by %.3g%% of the turn over the last write interval\n", 100 * std::abs(lastChange) / turn);
+        std::printf("N' = %.9g N\nz' = %.9g m\nphi_max - phi' = %.9g deg\nS_a = %.9g N m/rad\nS_a = %.9g N m/deg\n", settings.load, last.tipHeight, turn,
+                    stiffness, stiffness * kDegree);
+        std::printf("\nWrote %s\n", (directory / files[0]).string().c_str());
+        return 0;
+    });
+}

@@ -92,7 +92,14 @@ inline Eigen::Matrix3d trackRotation(const Eigen::Matrix3d& F, Eigen::Quaternion
         const Eigen::Vector3d omega = torque / (alignment + 1e-300);
         const double angle = omega.norm();
         if (angle < 1e-14) break;
-        q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle)) * q;
+        if (angle < 1e-2) {
+            // Small correction (every step of a warm-started run): first-order quaternion update,
+            // q += 1/2 (0, omega) q, without the sine and cosine; the fixed point is unchanged.
+            const Eigen::Quaterniond dq(0.0, 0.5 * omega.x(), 0.5 * omega.y(), 0.5 * omega.z());
+            q.coeffs() += (dq * q).coeffs();
+        } else {
+            q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle)) * q;
+        }
         q.normalize();
         R = q.toRotationMatrix();
     }

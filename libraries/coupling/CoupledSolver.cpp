@@ -189,6 +189,14 @@ bool CoupledSolver::updateTimeSteps()
     return true;
 }
 
+void CoupledSolver::restoreTimeSteps(double demStep, double femStep)
+{
+    if (!(demStep > 0) || !(femStep > 0)) throw SimulationFailure("restart: time steps must be positive");
+    steps_.dem = demStep;
+    steps_.fem = femStep;
+    dem_->setTimeStep(demStep);
+}
+
 void CoupledSolver::advanceCycle(double femStep)
 {
     if (femStep <= 0 || femStep > steps_.fem) femStep = steps_.fem;

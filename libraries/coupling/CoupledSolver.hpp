@@ -54,6 +54,8 @@ public:
     // The membrane's stable step falls as its elements shrink and distort: re-estimate it and
     // shorten both steps when needed (never lengthen them). Returns true when they changed.
     bool updateTimeSteps();
+    // Restart: the steps in use when the state was written (they may have been shortened).
+    void restoreTimeSteps(double demStep, double femStep);
 
     double time() const { return fem_->time(); }
     std::int64_t cycles() const { return fem_->stepCount(); }

@@ -6,58 +6,20 @@
 
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
+#include "coupling/BinaryStream.hpp"
 
 namespace softgrain::coupling {
 namespace {
 
-constexpr char magic[] = "softgrain fem.state 1\n";
-
-class Writer {
-public:
-    void raw(const void* data, std::size_t bytes) { buffer_.append(static_cast<const char*>(data), bytes); }
-    void number(double v) { raw(&v, sizeof v); }
-    void count(std::uint64_t n) { raw(&n, sizeof n); }
-    void array(const std::vector<double>& v) { count(v.size()); raw(v.data(), v.size() * sizeof(double)); }
-    void nodal(const fem::NodalVectors& v) { array(v.x); array(v.y); array(v.z); }
-    template <class Matrix> void matrix(const Matrix& m) { raw(m.data(), sizeof(double) * m.size()); }
-    const std::string& bytes() const { return buffer_; }
-
-private:
-    std::string buffer_;
-};
-
-class Reader {
-public:
-    Reader(std::string bytes, std::string file) : bytes_(std::move(bytes)), file_(std::move(file)) {}
-    void raw(void* data, std::size_t bytes)
-    {
-        if (at_ + bytes > bytes_.size()) throw core::InputError({file_, 0}, "", "truncated restart file (a write was interrupted?)");
-        std::memcpy(data, bytes_.data() + at_, bytes);
-        at_ += bytes;
-    }
-    double number() { double v; raw(&v, sizeof v); return v; }
-    std::uint64_t count()
-    {
-        std::uint64_t n;
-        raw(&n, sizeof n);
-        if (n > (bytes_.size() - at_) / sizeof(double) + 1) throw core::InputError({file_, 0}, "", "corrupt restart file: a length beyond the file's end");
-        return n;
-    }
-    std::vector<double> array() { std::vector<double> v(count()); raw(v.data(), v.size() * sizeof(double)); return v; }
-    fem::NodalVectors nodal() { fem::NodalVectors v; v.x = array(); v.y = array(); v.z = array(); return v; }
-    template <class Matrix> void matrix(Matrix& m) { raw(m.data(), sizeof(double) * m.size()); }
-    void requireEnd() const
-    {
-        if (at_ != bytes_.size()) throw core::InputError({file_, 0}, "", "unexpected data after the end of the restart state");
-    }
-
-private:
-    std::string bytes_;
-    std::string file_;
-    std::size_t at_ = 0;
-};
+constexpr char magic[] = "softgrain fem.state 2\n";
 
 } // namespace
+
+// The size of fem::SolverState when this file last listed all its fields (x86-64, libstdc++): a
+// new field changes it, and then the restart file must gain the field too, or restarts would
+// silently lose it.
+static_assert(sizeof(fem::SolverState) == 568 && sizeof(fem::RigidBodyState) == 192,
+              "fem::SolverState changed: write and read its new fields in FemStateFile.cpp");
 
 void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
 {
@@ -69,6 +31,9 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
     w.nodal(s.position);
     w.nodal(s.velocity);
     w.nodal(s.previousExternalForce);
+    w.nodal(s.previousInternalForce);
+    w.nodal(s.previousDampingForce);
+    w.number(s.adaptiveDamping);
     w.count(s.elementRotation.size());
     for (const auto& q : s.elementRotation) w.matrix(q.coeffs());
     w.array(s.eigenstrainSensitivity);
@@ -79,10 +44,13 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
         w.matrix(b.rotation);
         w.matrix(b.velocity);
         w.matrix(b.angularVelocity);
+        w.matrix(b.previousInternalForce);
+        w.matrix(b.previousInternalTorque);
     }
     const auto& e = s.energy;
     for (double v : {e.internal, e.hourglass, e.kinetic, e.externalWork, e.eigenstrainWork, e.damping, e.hourglassDissipation, e.initial}) w.number(v);
     w.number(s.previousKinetic);
+    w.number(s.pendingDissipation);
     core::writeFileAtomically(file, w.bytes());
 }
 
@@ -93,7 +61,7 @@ fem::SolverState readFemState(const std::filesystem::path& file)
     std::stringstream buffer;
     buffer << in.rdbuf();
     std::string bytes = buffer.str();
-    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file.string(), 0}, "", "not a softgrain fem.state file");
+    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file.string(), 0}, "", "not a softgrain fem.state file of version 2 (written by another version?)");
     Reader r(bytes.substr(sizeof magic - 1), file.string());
     fem::SolverState s;
     s.time = r.number();
@@ -102,6 +70,9 @@ fem::SolverState readFemState(const std::filesystem::path& file)
     s.position = r.nodal();
     s.velocity = r.nodal();
     s.previousExternalForce = r.nodal();
+    s.previousInternalForce = r.nodal();
+    s.previousDampingForce = r.nodal();
+    s.adaptiveDamping = r.number();
     s.elementRotation.resize(r.count());
     for (auto& q : s.elementRotation) r.matrix(q.coeffs());
     s.eigenstrainSensitivity = r.array();
@@ -112,10 +83,13 @@ fem::SolverState readFemState(const std::filesystem::path& file)
         r.matrix(b.rotation);
         r.matrix(b.velocity);
         r.matrix(b.angularVelocity);
+        r.matrix(b.previousInternalForce);
+        r.matrix(b.previousInternalTorque);
     }
     auto& e = s.energy;
     for (double* v : {&e.internal, &e.hourglass, &e.kinetic, &e.externalWork, &e.eigenstrainWork, &e.damping, &e.hourglassDissipation, &e.initial}) *v = r.number();
     s.previousKinetic = r.number();
+    s.pendingDissipation = r.number();
     r.requireEnd();
     return s;
 }

@@ -13,6 +13,7 @@
 // fixed order, so results do not depend on the thread count and there are no write races. The
 // direct mode adds each pair to both particles at once, which is cheaper but serial for pairs.
 #include "dem/ContactModel.hpp"
+#include "dem/DemState.hpp"
 #include "dem/EffectiveProperties.hpp"
 #include "dem/Material.hpp"
 #include "dem/NeighbourList.hpp"
@@ -75,6 +76,11 @@ public:
     void run(std::size_t steps);
     // Forces and torques on every particle (and wall node reactions) at the current state.
     void computeForces();
+
+    // Restart (DemState.cpp): the whole evolving state, and back. After restoreState the next
+    // step() continues exactly as the run that saved it.
+    [[nodiscard]] DemState saveState() const;
+    void restoreState(const DemState& state);
 
     [[nodiscard]] const NeighbourList& neighbourList() const { return neighbours_; }
     // Normal elastic (Hertz) energy stored in all current contacts, J.

@@ -88,6 +88,8 @@ public:
     [[nodiscard]] Vec3 velocityAt(const WallContact& contact) const;
     // Spreads minus each contact force onto the nodes, in particle order (deterministic).
     void accumulateNodeReactions();
+    // Restart: every particle's contacts with their springs (DemState.cpp).
+    void restoreContacts(const std::vector<std::vector<WallContact>>& contacts);
 
 private:
     [[nodiscard]] WallFeature featureOf(int triangle, int regionIndex) const;

@@ -10,6 +10,8 @@
 #include "mesh/BoxMesh.hpp"
 #include "mesh/GripperGeometry.hpp"
 #include "mesh/MshReader.hpp"
+#include "coupling/DemStateFile.hpp"
+#include "coupling/FemStateFile.hpp"
 
 using namespace softgrain;
 
@@ -214,6 +216,52 @@ TEST(CoupledSolver, EqualFillDoesNotBendAndSwappedFillMirrors)
     EXPECT_LT(std::abs(equal), 1.0);
     EXPECT_GT(std::abs(oneWay), 1.0) << "unequal fill should bend the finger";
     EXPECT_NEAR(oneWay, -swapped, 1.0);
+}
+
+// Restart: stop half way, write the complete state to files, read it into a new solver and go
+// on: the result equals the uninterrupted run's bit for bit (deterministic mode), and so do the
+// contact forces of the first step after the restart (no force jump from lost springs).
+TEST(CoupledSolver, RestartFromFilesContinuesBitForBit)
+{
+    const auto mesh = gripperMesh("restart", "L 0.048; elementSize 0.004;\n");
+    auto s = baseSettings(0.5, 0.5, -0.1, 0.01);
+    s.control.quasiStatic.membraneDamping = 50;
+    s.control.writeInterval = 0.001;
+    mesh::GripperGeometry g;
+    g.L = 0.048;
+    dem::ParticleData particles;
+    // Touching lattices (a small initial overlap): pair and wall springs from the first step.
+    for (int chamber = 0; chamber < 2; ++chamber) fillBox(particles, g.cavities()[chamber], 0.002, chamber + 1, -2e-5);
+    const auto dir = std::filesystem::temp_directory_path() / "softgrainRestartState";
+    std::filesystem::create_directories(dir);
+
+    coupling::CoupledSolver first(s, mesh, particles);
+    for (int cycle = 0; cycle < 150; ++cycle) first.advanceCycle();
+    coupling::writeFemState(dir / "fem.state", first.fem().saveState());
+    coupling::writeDemState(dir / "dem.state", first.dem().saveState());
+    const auto steps = first.timeSteps();
+    std::size_t contactsAtStop = first.dem().particleContactCount();
+    for (std::size_t i = 0; i < first.dem().particles().size(); ++i) contactsAtStop += first.dem().triangulatedWall(0).contactsOf(i).size();
+    first.advanceCycle();
+    const auto forceAfterOneCycle = first.dem().particles().fx;
+    for (int cycle = 1; cycle < 150; ++cycle) first.advanceCycle();
+
+    coupling::CoupledSolver second(s, mesh, particles);
+    second.fem().restoreState(coupling::readFemState(dir / "fem.state"));
+    second.dem().restoreState(coupling::readDemState(dir / "dem.state"));
+    second.restoreTimeSteps(steps.dem, steps.fem);
+    second.advanceCycle();
+    EXPECT_EQ(second.dem().particles().fx, forceAfterOneCycle) << "contact forces jump at the restart";
+    for (int cycle = 1; cycle < 150; ++cycle) second.advanceCycle();
+
+    EXPECT_GT(contactsAtStop, 0u);
+    EXPECT_EQ(second.time(), first.time());
+    EXPECT_EQ(second.fem().positions().x, first.fem().positions().x);
+    EXPECT_EQ(second.fem().positions().z, first.fem().positions().z);
+    EXPECT_EQ(second.dem().particles().x, first.dem().particles().x);
+    const auto& a = first.fem().rigidBody(*first.endBoard());
+    const auto& b = second.fem().rigidBody(*second.endBoard());
+    EXPECT_EQ(a.centre, b.centre) << "tip moved to " << a.centre.transpose() << " uninterrupted, " << b.centre.transpose() << " restarted";
 }
 
 } // namespace

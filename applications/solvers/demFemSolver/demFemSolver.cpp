@@ -23,6 +23,7 @@
 #include "core/Dictionary.hpp"
 #include "coupling/CaseSettings.hpp"
 #include "coupling/CoupledSolver.hpp"
+#include "coupling/DemStateFile.hpp"
 #include "coupling/FemStateFile.hpp"
 #include "io/StateFiles.hpp"
 #include "mesh/MshReader.hpp"
@@ -54,6 +55,7 @@ void writeTimeDirectory(const core::Case& theCase, const coupling::CoupledSolver
         membrane.velocity.x = fem.velocities().x; membrane.velocity.y = fem.velocities().y; membrane.velocity.z = fem.velocities().z;
         io::writeMembrane(dir / "membrane", membrane);
         coupling::writeFemState(dir / "fem.state", fem.saveState());
+        coupling::writeDemState(dir / "dem.state", solver.dem().saveState());
 
         core::Dictionary state;
         char value[128];
@@ -119,8 +121,15 @@ int main(int argc, char* argv[])
         std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
         coupling::CoupledSolver solver(settings, mesh, std::move(particles));
         if (start.value > 0) {
-            solver.fem().restoreState(coupling::readFemState(theCase.time(start.name) / "fem.state"));
-            std::printf("Restarted the membrane from %s/fem.state (cycle %lld)\n", start.name.c_str(), static_cast<long long>(solver.cycles()));
+            // A restart continues bit for bit: the membrane's and the particles' complete states,
+            // every tangential spring, and the time steps in use.
+            const auto dir = theCase.time(start.name);
+            solver.fem().restoreState(coupling::readFemState(dir / "fem.state"));
+            solver.dem().restoreState(coupling::readDemState(dir / "dem.state"));
+            const auto state = core::Dictionary::readFile(dir / "solverState");
+            solver.restoreTimeSteps(state.getPositive("demTimeStep"), state.getPositive("femTimeStep"));
+            std::printf("Restarted from %s: membrane (fem.state), particles and their contact springs (dem.state), cycle %lld\n", start.name.c_str(),
+                        static_cast<long long>(solver.cycles()));
         }
 
         // 3. The quasi-static knobs, stated.

@@ -1,0 +1,61 @@
+#pragma once
+// Little binary writer and reader for the restart files (<time>/fem.state, <time>/dem.state):
+// raw doubles in the machine's own byte order, lengths before arrays, every read checked against
+// the end of the data so that a truncated or corrupt file is an InputError, never a crash.
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/InputError.hpp"
+#include "fem/ExplicitSolver.hpp"
+
+namespace softgrain::coupling {
+
+class Writer {
+public:
+    void raw(const void* data, std::size_t bytes) { buffer_.append(static_cast<const char*>(data), bytes); }
+    void number(double v) { raw(&v, sizeof v); }
+    void count(std::uint64_t n) { raw(&n, sizeof n); }
+    void array(const std::vector<double>& v) { count(v.size()); raw(v.data(), v.size() * sizeof(double)); }
+    void nodal(const fem::NodalVectors& v) { array(v.x); array(v.y); array(v.z); }
+    template <class Matrix> void matrix(const Matrix& m) { raw(m.data(), sizeof(double) * m.size()); }
+    const std::string& bytes() const { return buffer_; }
+
+private:
+    std::string buffer_;
+};
+
+class Reader {
+public:
+    Reader(std::string bytes, std::string file) : bytes_(std::move(bytes)), file_(std::move(file)) {}
+    void raw(void* data, std::size_t bytes)
+    {
+        if (at_ + bytes > bytes_.size()) throw core::InputError({file_, 0}, "", "truncated restart file (a write was interrupted?)");
+        std::memcpy(data, bytes_.data() + at_, bytes);
+        at_ += bytes;
+    }
+    double number() { double v; raw(&v, sizeof v); return v; }
+    std::uint64_t count()
+    {
+        std::uint64_t n;
+        raw(&n, sizeof n);
+        if (n > (bytes_.size() - at_) / sizeof(double) + 1) throw core::InputError({file_, 0}, "", "corrupt restart file: a length beyond the file's end");
+        return n;
+    }
+    std::vector<double> array() { std::vector<double> v(count()); raw(v.data(), v.size() * sizeof(double)); return v; }
+    fem::NodalVectors nodal() { fem::NodalVectors v; v.x = array(); v.y = array(); v.z = array(); return v; }
+    template <class Matrix> void matrix(Matrix& m) { raw(m.data(), sizeof(double) * m.size()); }
+    void requireEnd() const
+    {
+        if (at_ != bytes_.size()) throw core::InputError({file_, 0}, "", "unexpected data after the end of the restart state");
+    }
+
+private:
+    std::string bytes_;
+    std::string file_;
+    std::size_t at_ = 0;
+};
+
+
+} // namespace softgrain::coupling

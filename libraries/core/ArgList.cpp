@@ -46,6 +46,7 @@ ArgList::ArgList(int argc, const char* const* argv, const AppInfo& info) : info_
             for (const auto& o : options) names.push_back("-" + o.name);
             std::string message = "unknown option";
             if (const auto near = nearestName("-" + word, names)) message += "; did you mean '" + *near + "'?";
+            else message += '.';
             throw InputError({"command line", 0}, "-" + word, message + " Valid options: " + joinSorted(names));
         }
         std::string value;
@@ -98,7 +99,8 @@ double ArgList::getDouble(const std::string& option) const
 std::vector<TimeDirectory> ArgList::selectTimes(const Case& theCase) const
 {
     const auto all = theCase.times();
-    if (all.empty()) throw InputError({theCase.root().string(), 0}, "", "the case has no time directories");
+    std::error_code ec;
+    if (all.empty()) throw InputError({std::filesystem::absolute(theCase.root(), ec).lexically_normal().string(), 0}, "", "the case has no time directories");
     if (found("latestTime")) return {all.back()};
     if (!found("time")) return all;
 

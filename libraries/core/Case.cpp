@@ -48,7 +48,9 @@ TimeDirectory Case::findTime(const std::string& name) const
             if (t.name == name || t.value == wanted) return t;
     std::string available;
     for (const auto& t : all) available += (available.empty() ? "" : ", ") + t.name;
-    throw InputError({root_.string(), 0}, "-time",
+    // The case by its absolute path: "." alone would not say which case was meant.
+    std::error_code error;
+    throw InputError({std::filesystem::absolute(root_, error).lexically_normal().string(), 0}, "-time",
                      "no time directory '" + name + "'; available: " + (available.empty() ? "none" : available));
 }
 

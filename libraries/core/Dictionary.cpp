@@ -369,6 +369,7 @@ std::string Dictionary::getChoice(std::string_view keyword, std::span<const std:
     if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
         std::string message = "unknown choice '" + value + "'";
         if (const auto near = nearestName(value, choices)) message += "; did you mean '" + *near + "'?";
+        else message += '.';
         message += " Valid choices: " + joinSorted({choices.begin(), choices.end()});
         throw error(keyword, message);
     }

@@ -59,6 +59,7 @@ public:
             std::string message = "unknown " + role_ + " '" + name + "'";
             const auto valid = names();
             if (const auto near = nearestName(name, valid)) message += "; did you mean '" + *near + "'?";
+            else message += '.';
             message += " Valid " + role_ + "s: " + joinSorted(valid);
             throw dict.error(keyword, message);
         }

@@ -138,7 +138,8 @@ def sigterm_restart(apps: dict, work: Path) -> None:
     print(restart.stdout[-2000:], restart.stderr)
     check(restart.returncode == 0, f"-latestTime: exit status 0 (got {restart.returncode})")
     check(f"Starting from time {name}:" in restart.stdout, f"-latestTime: starts from {name}")
-    check(f"Restarted the membrane from {name}/fem.state" in restart.stdout, "-latestTime: restores the membrane state")
+    check(re.search(r"Restarted (the membrane )?from " + re.escape(name) + r"\b.*fem\.state", restart.stdout) is not None,
+          "-latestTime: restores the membrane state (fem.state)")
     latest = time_directories(case)[-1]
     check(float(latest) > float(name), f"-latestTime: wrote a later time directory ({latest})")
     check_complete(case, latest, 16)

@@ -503,6 +503,7 @@ def error_line(message: str, directory: Path) -> str:
     """The error text of a message (the lines after the FATAL banner), with the case path cut."""
     lines = [l.strip() for l in message.split("\n") if l.strip() and not l.strip().startswith("-->")]
     text = " ".join(lines)
+    text = text.replace(str(directory) + "/:", "<case>:")
     return text.replace(str(directory) + "/", "").replace(str(directory), "<case>")
 
 

@@ -10,6 +10,9 @@ thing, runs one application and checks that
   3. its error message names the file (and the line, where the fault sits on one), the keyword,
      and what was expected or the valid choices (the 'expect' fragments of the row).
 
+In a build with -DSOFTGRAIN_SANITIZE=ON the same cases also fail on any AddressSanitizer,
+LeakSanitizer or UndefinedBehaviorSanitizer report on stderr.
+
 Usage (ctest runs these; see CMakeLists.txt):
   reliability.py --app NAME=PATH ... setup BASE        make the base case (fixture)
   reliability.py --app NAME=PATH ... run BASE WORK ID  run one case
@@ -477,6 +480,9 @@ def run_case(apps: dict, base: Path, work: Path, case: Case) -> tuple[list[str],
         failures.append("exit status 0: the bad input was accepted")
     elif result.returncode not in (case.status if isinstance(case.status, tuple) else (case.status,)):
         failures.append(f"exit status {result.returncode}, expected {case.status}")
+    for report in ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:"):
+        if report in result.stderr:   # a build with -DSOFTGRAIN_SANITIZE=ON found a memory or UB fault
+            failures.append(f"sanitizer report: {report}")
     if case.file:
         where = case.file
         if case.line_of:

@@ -299,9 +299,10 @@ int main(int argc, char* argv[])
         const double endTime = probeTimes.back().value;
         if (endTime < start.value + settings.rampTime + settings.holdTime - 1e-9 * (settings.rampTime + settings.holdTime))
             throw std::runtime_error("the probe stopped at t = " + probeTimes.back().name + " s, before the end of the hold; see " + log.string());
+        // The curve is kept also when Eq. 6 has no answer (a load that did not turn the tip back).
+        table.write(directory / files[0]);
         const double stiffness = bendingStiffness(settings.load, last.tipHeight, before.phiTip * kDegree, last.phiTip * kDegree);
         const double turn = before.phiTip - last.phiTip, lastChange = previous.phiTip - last.phiTip;
-        table.write(directory / files[0]);
 
         std::printf("\nBefore the load (time %s): phi = %.9g deg, phi_max = %.9g deg\n", start.name.c_str(), before.phiTip, before.phiMax);
         std::printf("After the load (time %s): phi' = %.9g deg, z' = %.9g m, delta_x = %.9g m\n", probeTimes.back().name.c_str(), last.phiTip,

@@ -109,8 +109,10 @@ void Case::writeTime(const std::string& name, const std::function<void(const std
     recoverInterruptedWrites(root_);
     const std::string tag = std::to_string(::getpid());
     const fs::path target = root_ / name;
-    const fs::path temporary = root_ / ("." + name + ".writing-" + tag);
-    const fs::path previous = root_ / ("." + name + ".previous-" + tag);
+    // Names built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
+    const auto hidden = [&](const char* kind) { return root_ / std::string(1, '.').append(name).append(kind).append(tag); };
+    const fs::path temporary = hidden(".writing-");
+    const fs::path previous = hidden(".previous-");
     fs::remove_all(temporary);
     fs::create_directories(temporary);
     try {

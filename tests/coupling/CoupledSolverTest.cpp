@@ -158,6 +158,50 @@ TEST(CoupledSolver, StiffPlateReboundsLikeARigidWall)
     EXPECT_NEAR(rebound, 1.0, 0.02);
 }
 
+// No tunnelling: particles shot at a soft (Ecoflex) membrane plate at up to 5 m/s, far above the
+// speeds of a quasi-static actuation (the solver logs the largest particle speed, v_max), are all
+// turned back; none ends on the far side of the plate's top surface. Counted, tolerance zero.
+TEST(CoupledSolver, FastParticlesDoNotTunnelThroughTheMembrane)
+{
+    const auto plate = mesh::boxMesh({-0.03, -0.03, 0.0}, {0.06, 0.06, 0.004}, {15, 15, 2});
+    auto s = baseSettings(0.5, 0.5, -1e-9, 1.0);
+    s.boundary = {"zmin", "", {"zmax"}};
+    s.control.quasiStatic.particleStiffnessScaling = 0.1;   // as the tutorials run
+    dem::ParticleData particles;
+    const dem::MaterialTable pmma{{"pmma", 1180, 2.91e9, 0.38}};
+    const double r = 0.002;
+    int shot = 0;
+    for (double speed : {0.5, 1.0, 2.0, 3.0, 5.0})
+        for (double offset : {-0.0007, 0.0, 0.0011}) {   // on faces, edges and nodes of the plate's mesh
+            particles.addSphere({-0.02 + 0.01 * (shot % 5) + offset, -0.012 + 0.012 * (shot / 5) + offset, 0.004 + r + 1e-4}, r, 0, pmma, 1,
+                                {0, 0, -speed});
+            ++shot;
+        }
+    coupling::CoupledSolver solver(s, plate, particles);
+    std::vector<double> lowest(particles.size(), 1.0);
+    while (solver.time() < 0.01) {
+        solver.advanceCycle();
+        const auto& p = solver.dem().particles();
+        for (std::size_t i = 0; i < p.size(); ++i) lowest[i] = std::min(lowest[i], p.z[i]);
+    }
+    // The top surface under each particle, from the deformed plate: its lowest node near the
+    // particle bounds it from below.
+    std::size_t through = 0;
+    const auto& x = solver.fem().positions();
+    const auto& p = solver.dem().particles();
+    double deepest = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double surface = 1.0;
+        for (auto n : solver.mesh().nodesOf("zmax"))
+            if (std::hypot(x.x[n] - p.x[i], x.y[n] - p.y[i]) < 2 * r) surface = std::min(surface, x.z[n]);
+        if (p.z[i] < surface || p.vz[i] < 0) ++through;
+        deepest = std::max(deepest, 0.004 + r - lowest[i]);
+    }
+    std::printf("%d particles shot at 0.5 to 5 m/s: %zu through or still sinking; deepest approach %.3g of a radius below first touch\n", shot,
+                through, deepest / r);
+    EXPECT_EQ(through, 0u);
+}
+
 // A fixed FEM step above the membrane's critical step fails before the first step, saying what
 // to change, instead of filling files with NaN.
 TEST(CoupledSolver, FixedStepAboveTheStableLimitIsRefused)

@@ -190,10 +190,10 @@ int main(int argc, char* argv[])
                         // The escape count costs a sweep over every cavity face: at writes only.
                         const std::size_t outside = writeNow ? solver.particlesOutside() : 0;
                         std::printf("t = %.5g s  cycle %lld  %5.1f%%  left %s  E_kin/E_int %.3g  E_kin dem %.3g J fem %.3g J  E_int fem %.3g J  contact %.3g J  "
-                                    "FEM balance %.2g  overlap %.3g r%s\n",
+                                    "FEM balance %.2g  overlap %.3g r  v_max %.3g m/s%s\n",
                                     solver.time(), static_cast<long long>(solver.cycles()), 100 * done, duration(elapsed / std::max(done, 1e-9) * (1 - done)).c_str(),
                                     d.kineticToInternal(), d.demKinetic, d.femKinetic, d.femInternal, d.contactElastic, d.femBalanceError,
-                                    d.largestOverlapFraction, writeNow ? ("  outside " + std::to_string(outside)).c_str() : "");
+                                    d.largestOverlapFraction, d.largestParticleSpeed, writeNow ? ("  outside " + std::to_string(outside)).c_str() : "");
                         std::fflush(stdout);
                         if (outside > 0)
                             throw coupling::SimulationFailure(std::to_string(outside) + " particles have escaped through the membrane by t = "

@@ -1,0 +1,30 @@
+#!/bin/bash
+# caseSweep end to end: a sweep over the finger length and element size of a mesh-only template,
+# two variants at a time; the collected table must hold, per variant, the values set through
+# setDict and read back after the run; the Slurm job array it writes must be valid bash.
+set -euo pipefail
+project="$1" work="$2"
+. "$project/etc/bashrc"
+rm -rf "$work"; mkdir -p "$work/template/system"
+cp "$project/tutorials/shrinkage/dualChamber/system/gripperMeshDict" "$work/template/system/"
+cat > "$work/table" <<'TABLE'
+name   system/gripperMeshDict:L   system/gripperMeshDict:elementSize
+short  0.048                      0.008
+mid    0.068                      0.008
+long   0.088                      0.01
+TABLE
+run='gripperMesh > log.gripperMesh 2>&1 && echo "L = $(setDict -quiet -dict system/gripperMeshDict -entry L)" > log.value && grep -o "hexahedra: [0-9]*" log.gripperMesh | sed "s/hexahedra: /hexahedra = /" >> log.value'
+caseSweep -template "$work/template" -table "$work/table" -out "$work/sweep" -jobs 2 -run "$run" -collect log.value:L,log.value:hexahedra
+cat "$work/sweep/results.table"
+# Every variant ran with its own values.
+awk 'NR > 1 && $2 != $4 { print "variant " $1 ": set L = " $2 ", found " $4; bad = 1 } END { exit bad }' "$work/sweep/results.table"
+[ "$(grep -c . "$work/sweep/results.table")" -eq 4 ] || { echo "expected 3 variants in the table"; exit 1; }
+awk 'NR > 1 && ($5 == "NaN" || $5 <= 0) { print "variant " $1 ": no element count"; bad = 1 } END { exit bad }' "$work/sweep/results.table"
+# A second sweep into the same folder refuses instead of overwriting.
+if caseSweep -template "$work/template" -table "$work/table" -out "$work/sweep" -run true 2> "$work/refusal"; then echo "overwrote a sweep"; exit 1; fi
+grep -q "exists" "$work/refusal"
+# The Slurm job array, tested for syntax only (no Slurm here).
+caseSweep -template "$work/template" -table "$work/table" -out "$work/slurm" -slurm -run "$run"
+bash -n "$work/slurm/sweep.slurm"
+grep -q "^#SBATCH --array=1-3" "$work/slurm/sweep.slurm"
+echo "caseSweep: OK"

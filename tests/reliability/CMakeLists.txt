@@ -43,6 +43,7 @@ foreach(row ${reliability_cases})
   if(case_state STREQUAL "DISABLED")
     set_tests_properties(${test_name} PROPERTIES DISABLED TRUE)
   endif()
+  list(APPEND reliability_tests ${test_name})
 endforeach()
 
 # docs/errors.md is generated from the same table: cmake --build <build> --target reliabilityErrorsDoc
@@ -57,5 +58,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults.py)
     add_test(NAME reliability.fault.${fault}
              COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults.py ${reliability_app_args} ${fault} ${CMAKE_CURRENT_BINARY_DIR}/faults)
     set_tests_properties(reliability.fault.${fault} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+    list(APPEND reliability_tests reliability.fault.${fault})
   endforeach()
+endif()
+
+# Under the sanitizers a report must not pass for an input error (ASan's default exit status is
+# 1): give it its own status, and leave libgmsh's own leaks out.
+if(SOFTGRAIN_SANITIZE)
+  set_tests_properties(reliability.setup ${reliability_tests} PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=exitcode=86;UBSAN_OPTIONS=print_stacktrace=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()

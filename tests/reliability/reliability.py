@@ -545,6 +545,10 @@ once the defect (in code owned elsewhere) is fixed.
 """
 
 DOC_FOOTER = """
+The whole catalogue and the fault tests also pass in a `-DSOFTGRAIN_SANITIZE=ON` build
+(AddressSanitizer, LeakSanitizer with libgmsh's own leaks suppressed by
+`tests/reliability/lsan.supp`, UndefinedBehaviorSanitizer): a case fails on any sanitizer report.
+
 ## Faults (tests/reliability/faults.py)
 
 | test | what it does | what it checks |

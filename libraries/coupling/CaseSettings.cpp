@@ -139,7 +139,7 @@ void readContact(const Dictionary& d, CaseSettings& s)
             const Dictionary& sub = d.subDict(name);
             for (const auto& key : known->second) {
                 const double v = sub.get<double>(key);
-                if (key == "restitution" && !(v > 0 && v <= 1)) throw sub.error(key, "expected a coefficient of restitution in (0, 1]");
+                if (key == "restitution" && !(v > 0 && v <= 1)) throw sub.error(key, "expected a coefficient of restitution in (0, 1], found " + std::to_string(v));
                 if (v < 0) throw sub.error(key, "expected a value >= 0");
                 coefficients.set(key, v);
             }

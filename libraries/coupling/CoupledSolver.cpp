@@ -158,14 +158,14 @@ void CoupledSolver::chooseTimeSteps()
     } else {
         steps_.dem = t.fixedDemStep;
         steps_.fem = steps_.dem * steps_.subCycles;
-        if (dem_->particles().size()) {
-            const auto assessment = dem::checkTimeStep(steps_.dem, dem_->particles(), dem_->materials(), 1.0);
-            if (assessment.warning) std::cout << "Warning: " << *assessment.warning << '\n';
-        }
         if (steps_.fem > steps_.femCritical)
             throw SimulationFailure("the fixed FEM step " + std::to_string(steps_.fem) + " s (demTimeStep x subCycles) is above the membrane's critical step "
                                     + std::to_string(steps_.femCritical) + " s: the run would blow up. Reduce system/controlDict timeStep/demTimeStep or subCycles, "
                                     "raise quasiStatic/membraneMassScaling, or use timeStep { mode automatic; }");
+        if (dem_->particles().size()) {
+            const auto assessment = dem::checkTimeStep(steps_.dem, dem_->particles(), dem_->materials(), 1.0);
+            if (assessment.warning) std::cout << "Warning: " << *assessment.warning << '\n';
+        }
     }
     // Whole FEM steps per write interval, so that time directories fall on round times.
     const double interval = settings_.control.writeInterval;

@@ -13,6 +13,7 @@
 // Usage
 //     demFemSolver [-case DIR] [-latestTime]
 #include <atomic>
+#include <memory>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -109,7 +110,15 @@ int main(int argc, char* argv[])
             if (!latest) throw core::InputError({theCase.root().string(), 0}, "startFrom", "no time directory to start from: run packParticles first");
             start = *latest;
         } else {
-            start = theCase.findTime(control.found("startTime") ? core::Case::timeName(control.get<double>("startTime")) : "0");
+            const std::string wanted = control.found("startTime") ? core::Case::timeName(control.get<double>("startTime")) : "0";
+            try {
+                start = theCase.findTime(wanted);
+            } catch (const core::InputError&) {
+                std::string available;
+                for (const auto& t : theCase.times()) available += (available.empty() ? "" : ", ") + t.name;
+                throw control.error(control.found("startTime") ? "startTime" : "startFrom",
+                                    "no time directory '" + wanted + "'; available: " + (available.empty() ? "none (run packParticles first)" : available));
+            }
         }
         const auto mshFile = theCase.constant("membrane.msh");
         const auto mesh = mesh::readMsh(mshFile);
@@ -119,7 +128,29 @@ int main(int argc, char* argv[])
         // 2. Particles and, on a restart, the membrane state.
         auto particles = io::readParticles(theCase.time(start.name) / "particles", settings.particleMaterials.size());
         std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
-        coupling::CoupledSolver solver(settings, mesh, std::move(particles));
+        const auto particleFile = theCase.time(start.name) / "particles";
+        // A time step the case fixed is an input: a refusal names controlDict's entry.
+        const auto makeSolver = [&] {
+            try {
+                return std::make_unique<coupling::CoupledSolver>(settings, mesh, std::move(particles));
+            } catch (const std::exception& e) {
+                if (settings.control.timeStep.automatic) throw;
+                throw control.subDict("timeStep").error("demTimeStep", e.what());
+            }
+        };
+        const auto solverOwner = makeSolver();
+        coupling::CoupledSolver& solver = *solverOwner;
+        if (start.value == 0) {
+            // The particles as packed: none may start inside another or outside its cavity.
+            const auto d = solver.diagnostics();
+            if (d.largestOverlapFraction > settings.control.limits.maxOverlapFraction)
+                throw core::InputError({particleFile.string(), 0}, "", "particle " + std::to_string(d.largestOverlapParticle) + " starts with an overlap of "
+                                                                           + std::to_string(d.largestOverlapFraction) + " of its radius, above failure/maxOverlapFraction: "
+                                                                             "repack the chambers (packParticles)");
+            if (const std::size_t outside = solver.particlesOutside(); outside > 0)
+                throw core::InputError({particleFile.string(), 0}, "", std::to_string(outside)
+                                                                           + " particles lie outside their chamber's cavity (the chamber column names the cavity): repack the chambers (packParticles)");
+        }
         if (start.value > 0) {
             // A restart continues bit for bit: the membrane's and the particles' complete states,
             // every tangential spring, and the time steps in use.

@@ -1,3 +1,4 @@
+#include "core/Suggest.hpp"
 #include "PackingRequest.hpp"
 
 #include <cmath>
@@ -54,6 +55,13 @@ ChamberRequest readChamber(const core::Dictionary& d, const std::string& name, c
     }
 
     const bool byCount = d.found("count"), byFraction = d.found("solidFraction");
+    if (!byCount && !byFraction) {
+        // Neither given: a misspelt one is the likely cause, so point at it.
+        const std::vector<std::string> wanted{"count", "solidFraction"};
+        for (const auto& keyword : d.keywords())
+            if (const auto near = core::nearestName(keyword, wanted); near && keyword != *near)
+                throw d.error(keyword, "unknown keyword; did you mean '" + *near + "'? Give exactly one of 'count' or 'solidFraction'");
+    }
     if (byCount == byFraction)
         throw d.error("count", "give exactly one of 'count' or 'solidFraction'");
     if (byCount) {

@@ -9,7 +9,10 @@ cp -r "$project/tutorials/$tutorial" "$work"
 cd "$work"
 SOFTGRAIN_TEST=1 ./Allrun
 for log in log.*; do [ -s "$log" ] || { echo "empty $log"; exit 1; }; done
-SOFTGRAIN_TEST=1 ./Allrun | grep -q "already run" || { echo "Allrun reran finished steps"; exit 1; }
+# (Into a file first: grep -q on a pipe would stop reading and break Allrun's pipe.)
+SOFTGRAIN_TEST=1 ./Allrun > rerun.out 2>&1
+grep -q "already run" rerun.out || { echo "Allrun reran finished steps:"; cat rerun.out; exit 1; }
+rm rerun.out
 ./Allclean
 # The shortened run edits dictionaries (setEntry), so compare what files exist, not their text.
 diff <(cd "$project/tutorials/$tutorial" && find . | sort) <(find . | sort) || { echo "Allclean left files behind"; exit 1; }

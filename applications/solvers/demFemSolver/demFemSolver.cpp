@@ -22,6 +22,7 @@
 #include "core/Application.hpp"
 #include "core/CaseLock.hpp"
 #include "core/Dictionary.hpp"
+#include "core/Provenance.hpp"
 #include "coupling/CaseSettings.hpp"
 #include "coupling/CoupledSolver.hpp"
 #include "coupling/DemStateFile.hpp"
@@ -129,6 +130,11 @@ int main(int argc, char* argv[])
         auto particles = io::readParticles(theCase.time(start.name) / "particles", settings.particleMaterials.size());
         std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
         const auto particleFile = theCase.time(start.name) / "particles";
+        std::vector<std::filesystem::path> inputs{theCase.system("controlDict"), theCase.constant("materialProperties"),
+                                                  theCase.constant("contactProperties"), theCase.constant("actuationProperties"), mshFile, particleFile};
+        if (start.value > 0)
+            for (const char* f : {"fem.state", "dem.state", "solverState"}) inputs.push_back(theCase.time(start.name) / f);
+        core::recordProvenance(theCase.root(), "demFemSolver", inputs);
         // A time step the case fixed is an input: a refusal names controlDict's entry.
         const auto makeSolver = [&] {
             try {

@@ -16,6 +16,7 @@
 #include "GripperMesher.hpp"
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
+#include "core/Provenance.hpp"
 #include "io/VtkWriters.hpp"
 #include "mesh/MeshChecks.hpp"
 #include "mesh/MshReader.hpp"
@@ -39,6 +40,7 @@ int main(int argc, char* argv[])
                                    "(elementSize, wallCells, refinement), as in tutorials/shrinkage/dualChamber/system/gripperMeshDict");
         const auto geometry = mesh::GripperGeometry::read(dict);
         dict.checkAllRead();
+        core::recordProvenance(theCase.root(), "gripperMesh", {theCase.system("gripperMeshDict")});
         std::printf("Geometry (%s): a1 = %g, a2 = %g, t0 = %g, t1 = %g, t2 = %g, b = %g, L = %g m\n", toString(geometry.variant).c_str(),
                     geometry.a1, geometry.a2, geometry.t0, geometry.t1, geometry.t2, geometry.b, geometry.L);
         std::printf("Resolution: elementSize = %g m, wallCells = %d, refinement = %d\n\n", geometry.elementSize, geometry.wallCells,

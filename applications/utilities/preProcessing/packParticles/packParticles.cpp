@@ -23,6 +23,7 @@
 #include "core/Application.hpp"
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
+#include "core/Provenance.hpp"
 #include "io/StateFiles.hpp"
 #include "io/VtkWriters.hpp"
 #include "mesh/MshReader.hpp"
@@ -56,6 +57,8 @@ int main(int argc, char* argv[])
         for (const auto& c : request.chambers)
             groups.push_back(c.name);
         mesh::requireFaceGroups(membrane, mshFile, groups);
+        core::recordProvenance(theCase.root(), "packParticles",
+                               {theCase.constant("materialProperties"), theCase.constant("contactProperties"), dictFile, mshFile});
         std::vector<packing::CavitySurface> cavities;
         for (const auto& c : request.chambers)
             cavities.emplace_back(c.name, membrane.nodes, membrane.faceGroups.at(c.name).faces);

@@ -193,7 +193,9 @@ int main(int argc, char* argv[])
         const auto wallStart = std::chrono::steady_clock::now();
         auto lastProgress = wallStart;
         const double interval = settings.control.writeInterval;
-        double nextWrite = start.value + interval;
+        // Writes stay on the grid of whole intervals, also after a restart from an off-grid time
+        // (one a SIGTERM wrote).
+        double nextWrite = (std::floor(start.value / interval + 1e-9) + 1.0) * interval;
         double lastWritten = start.value;
         const double startTime = solver.time();
         if (start.value == 0 && !std::filesystem::exists(theCase.time("0") / "membrane")) {

@@ -193,9 +193,9 @@ int main(int argc, char* argv[])
         const auto wallStart = std::chrono::steady_clock::now();
         auto lastProgress = wallStart;
         const double interval = settings.control.writeInterval;
-        // Writes stay on the grid of whole intervals, also after a restart from an off-grid time
-        // (one a SIGTERM wrote).
-        double nextWrite = (std::floor(start.value / interval + 1e-9) + 1.0) * interval;
+        // Writes every interval counted from the start time (after a restart from a time a SIGTERM
+        // wrote, that grid is shifted; bendingStiffness relies on counting from its start).
+        double nextWrite = start.value + interval;
         double lastWritten = start.value;
         const double startTime = solver.time();
         if (start.value == 0 && !std::filesystem::exists(theCase.time("0") / "membrane")) {

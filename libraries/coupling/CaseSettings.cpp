@@ -4,7 +4,7 @@
 #include <map>
 
 #include "core/Dictionary.hpp"
-#include "core/ModelTable.hpp"
+#include "coupling/ParticleInputs.hpp"
 #include "fem/Eigenstrain.hpp"
 
 namespace softgrain::coupling {
@@ -106,53 +106,6 @@ MembraneSettings readMembrane(const Dictionary& d)
     return m;
 }
 
-dem::MaterialTable readParticleMaterials(const Dictionary& d)
-{
-    dem::MaterialTable table;
-    for (const auto& name : d.keywords()) {
-        if (!d.isDict(name)) throw d.error(name, "expected a particle material sub-dictionary { density ...; youngsModulus ...; poissonRatio ...; }");
-        const Dictionary& m = d.subDict(name);
-        table.push_back({name, m.getPositive("density"), m.getPositive("youngsModulus"), m.getInRange("poissonRatio", -1.0, 0.5, true, true)});
-    }
-    if (table.empty()) throw d.error("", "expected at least one particle material");
-    return table;
-}
-
-// Coefficients each sub-model reads, from the sub-dictionary named after it.
-const std::map<std::string, std::vector<std::string>> modelCoefficients = {
-    {"restitution", {"restitution"}},
-    {"viscousReducedMass", {"normalDampingRate", "tangentialDampingRate"}},
-    {"mindlin", {"friction"}},
-    {"constantTorque", {"rollingFriction"}},
-};
-
-void readContact(const Dictionary& d, CaseSettings& s)
-{
-    dem::ModelCoefficients coefficients;
-    const auto slot = [&](const char* keyword, const char* role, const std::vector<std::string>& names, const std::string& fallback) {
-        const std::string name = d.getChoiceOrDefault(keyword, names, fallback);
-        std::cout << "Selecting " << role << ' ' << name << '\n';
-        for (const auto& other : names)
-            if (other != name) d.allowUnread(other);
-        const auto known = modelCoefficients.find(name);
-        if (known != modelCoefficients.end()) {
-            const Dictionary& sub = d.subDict(name);
-            for (const auto& key : known->second) {
-                const double v = sub.get<double>(key);
-                if (key == "restitution" && !(v > 0 && v <= 1)) throw sub.error(key, "expected a coefficient of restitution in (0, 1], found " + std::to_string(v));
-                if (v < 0) throw sub.error(key, "expected a value >= 0");
-                coefficients.set(key, v);
-            }
-        }
-        return name;
-    };
-    s.contactSelection.normal = slot("normalModel", "normal contact model", namesOf(dem::normalModels()), "hertz");
-    s.contactSelection.damping = slot("dampingModel", "contact damping model", namesOf(dem::dampingModels()), "restitution");
-    s.contactSelection.tangential = slot("tangentialModel", "tangential contact model", namesOf(dem::tangentialModels()), "mindlin");
-    s.contactSelection.rolling = slot("rollingModel", "rolling resistance model", namesOf(dem::rollingModels()), "none");
-    s.contact = dem::makeContactModel(s.contactSelection, coefficients);
-}
-
 ActuationSettings readActuation(const Dictionary& d)
 {
     ActuationSettings a;
@@ -231,7 +184,9 @@ CaseSettings readCaseSettings(const core::Case& theCase)
     materials.checkAllRead();
 
     const auto contact = Dictionary::readFile(theCase.constant("contactProperties"));
-    readContact(contact, s);
+    auto particleContact = readContactSettings(contact);
+    s.contactSelection = particleContact.selection;
+    s.contact = std::move(particleContact.model);
     contact.checkAllRead();
 
     const auto actuation = Dictionary::readFile(theCase.constant("actuationProperties"));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <numeric>
 
 #include "dem/TimeStep.hpp"
@@ -265,15 +266,21 @@ std::size_t CoupledSolver::particlesOutside() const
     // Winding number of each cavity's deformed surface around each particle centre: 1 inside.
     const auto& p = dem_->particles();
     const auto& x = fem_->positions();
+    // Each chamber's faces, looked up once, not per particle.
+    std::map<int, const std::vector<mesh::Quad>*> cavityFaces;
+    for (int chamber : p.chamber)
+        if (!cavityFaces.count(chamber)) {
+            const auto it = mesh_.faceGroups.find("chamber" + std::to_string(chamber));
+            cavityFaces[chamber] = it == mesh_.faceGroups.end() ? nullptr : &it->second.faces;
+        }
     std::vector<std::size_t> outside(p.size(), 0);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const std::string group = "chamber" + std::to_string(p.chamber[i]);
-        const auto it = mesh_.faceGroups.find(group);
-        if (it == mesh_.faceGroups.end()) continue;
+        const auto* faces = cavityFaces.at(p.chamber[i]);
+        if (!faces) continue;
         const Eigen::Vector3d c(p.x[i], p.y[i], p.z[i]);
         double angle = 0;
-        for (const auto& q : it->second.faces) {
+        for (const auto& q : *faces) {
             const Eigen::Vector3d a = x[q[0]] - c, b = x[q[1]] - c, cc = x[q[2]] - c, d = x[q[3]] - c;
             angle += solidAngle(a, b, cc) + solidAngle(a, cc, d);
         }

@@ -16,7 +16,6 @@
 // Usage
 //     packParticles [-case DIR]
 #include "CavitySurface.hpp"
-#include "ContactSettings.hpp"
 #include "PackingRequest.hpp"
 #include "ParticlePacker.hpp"
 
@@ -24,6 +23,7 @@
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Provenance.hpp"
+#include "coupling/ParticleInputs.hpp"
 #include "io/StateFiles.hpp"
 #include "io/VtkWriters.hpp"
 #include "mesh/MshReader.hpp"
@@ -42,9 +42,9 @@ int main(int argc, char* argv[])
 
         // 1. Inputs, all checked before any work.
         const auto materialDict = core::Dictionary::readFile(theCase.constant("materialProperties"));
-        const dem::MaterialTable materials = packing::readParticleMaterials(materialDict.subDict("particles"));
+        const dem::MaterialTable materials = coupling::readParticleMaterials(materialDict.subDict("particles"));
         const auto contactDict = core::Dictionary::readFile(theCase.constant("contactProperties"));
-        const packing::ContactSettings contact = packing::readContactSettings(contactDict);
+        const coupling::ContactSettings contact = coupling::readContactSettings(contactDict);
         contactDict.checkAllRead();
         const auto dictFile = theCase.system("packParticlesDict");
         const auto dict = core::Dictionary::readFile(dictFile);

@@ -1,3 +1,4 @@
 # Tests of the case tools (scripts and small applications) run as a user would.
 add_test(NAME caseSweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/caseSweep_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/caseSweep)
 set_tests_properties(caseSweep PROPERTIES TIMEOUT 300)
+set_tests_properties(caseSweep PROPERTIES ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")

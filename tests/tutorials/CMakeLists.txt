@@ -6,5 +6,5 @@ foreach(script ${tutorial_scripts})
   string(REPLACE "/" "." test_name ${tutorial})
   add_test(NAME tutorial.${test_name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.sh ${CMAKE_SOURCE_DIR} ${tutorial} ${CMAKE_CURRENT_BINARY_DIR}/run)
-  set_tests_properties(tutorial.${test_name} PROPERTIES TIMEOUT 1200)
+  set_tests_properties(tutorial.${test_name} PROPERTIES TIMEOUT 1200 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
 endforeach()

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -137,6 +138,9 @@ int main(int argc, char** argv)
         sim.run(static_cast<std::size_t>(warmup));
         const std::size_t buildsBefore = sim.neighbourList().buildCount();
         const auto start = std::chrono::steady_clock::now();
+        // CPU time of all threads as well: on a shared machine the wall time mostly measures the
+        // other users.
+        const std::clock_t cpuStart = std::clock();
         if (report > 0) {
             auto lap = start;
             for (long done = 0; done < steps; done += report) {
@@ -153,10 +157,14 @@ int main(int argc, char** argv)
             sim.run(static_cast<std::size_t>(steps));
         }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         const double n = static_cast<double>(sim.particles().size());
+        const double particleSteps = n * static_cast<double>(steps);
         std::printf("softgrain threads %d particles %.0f steps %ld seconds %.3f particleStepsPerSecond %.4g "
-                    "contactsPerParticle %.2f listBuilds %zu kineticEnergy %.4g\n",
-                    omp_get_max_threads(), n, steps, seconds, steps > 0 ? n * static_cast<double>(steps) / seconds : 0.0,
+                    "cpuSeconds %.3f particleStepsPerCpuSecond %.4g contactsPerParticle %.2f listBuilds %zu "
+                    "kineticEnergy %.4g\n",
+                    omp_get_max_threads(), n, steps, seconds, steps > 0 ? particleSteps / seconds : 0.0, cpuSeconds,
+                    steps > 0 ? particleSteps / cpuSeconds : 0.0,
                     2.0 * static_cast<double>(sim.particleContactCount()) / n,
                     sim.neighbourList().buildCount() - buildsBefore, sim.particles().kineticEnergy());
         if (!output.empty())

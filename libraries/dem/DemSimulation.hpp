@@ -8,15 +8,16 @@
 //         dem.step();                                                         // one DEM step
 //         membrane.nodeForceX() ...                                           // reactions for the FE
 //
-// Forces are computed in parallel (OpenMP). In the deterministic mode (the default) each pair's
-// force is computed once into a per-pair buffer and every particle then sums its own pairs in a
-// fixed order, so results do not depend on the thread count and there are no write races. The
-// direct mode adds each pair to both particles at once, which is cheaper but serial for pairs.
+// Forces are computed in parallel (OpenMP): one sweep over the neighbour rows adds each pair to
+// both particles, every particle's sum in one fixed order whatever the thread count (results are
+// bitwise independent of it), then each particle's wall contacts and velocity half-kick follow
+// in the same sweep (DemSimulation.cpp explains the order and the thread blocks).
 #include "dem/ContactModel.hpp"
 #include "dem/DemState.hpp"
 #include "dem/EffectiveProperties.hpp"
 #include "dem/Material.hpp"
 #include "dem/NeighbourList.hpp"
+#include "dem/PairContact.hpp"
 #include "dem/ParticleData.hpp"
 #include "dem/PlaneWall.hpp"
 #include "dem/RadiusGrowth.hpp"
@@ -30,6 +31,8 @@
 
 namespace softgrain::dem {
 
+// Both modes now run the same thread-count independent sweep (it is no slower than the former
+// unordered direct sum); `direct` is kept so that existing settings still parse.
 enum class ForceAccumulation { deterministic, direct };
 
 // How a triangulated wall moves during step(): not at all by itself (fixed, or moved by the
@@ -92,10 +95,17 @@ private:
         TriangulatedWall wall;
         WallMotion motion;
     };
-    void updateContactSearch();
-    // Forces, torques and wall reactions; with halfKickAfterwards each particle also gets the
-    // second half-kick of velocity Verlet as soon as its force is complete.
-    void evaluateForces(bool halfKickAfterwards);
+    // Rebuilds the neighbour list and wall candidates when needed; particlesBeyondSkin is the
+    // particles' part of that test when the caller has made it (firstHalfStep).
+    void updateContactSearch(std::optional<bool> particlesBeyondSkin = std::nullopt);
+    // Velocity half-kick and drift of every particle, force sums cleared, and (with
+    // checkNeighbourList) whether some particle moved or grew beyond its share of the skin.
+    bool firstHalfStep(bool checkNeighbourList);
+    // Forces, torques and wall reactions (ForceSweep.cpp); with halfKickAfterwards each particle
+    // also gets the second half-kick of velocity Verlet as soon as its force is complete.
+    // forcesCleared: the sums are zero already (firstHalfStep did it).
+    void evaluateForces(bool halfKickAfterwards, bool forcesCleared = false,
+                        std::optional<bool> particlesBeyondSkin = std::nullopt);
 
     ParticleData particles_;
     MaterialTable materials_;
@@ -110,10 +120,13 @@ private:
     std::vector<PlaneWall> planesAtBuild_;
     std::vector<MeshWall> meshes_;
     std::optional<RadiusGrowth> growth_;
-    // Per-pair results of the deterministic mode.
-    std::vector<std::uint8_t> pairTouching_;
-    std::vector<Vec3> pairForce_, pairTorqueSecond_; // what the second particle of a pair receives
-    std::vector<Vec3> rowForce_, rowTorque_;         // what each particle gets as first of its pairs
+    // A pair whose particles lie in two threads' blocks, computed by the second one's thread.
+    struct CrossPair {
+        PairResult result;
+        Vec3 shear; // the pair's spring after this step
+        bool touching = false;
+    };
+    std::vector<CrossPair> crossPairs_; // indexed by pair; only the cross pairs are written
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;
     bool forcesCurrent_ = false;

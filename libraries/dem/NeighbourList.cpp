@@ -16,19 +16,13 @@ bool NeighbourList::needsRebuild(const ParticleData& p) const
 {
     if (particleCount() != p.size() || builds_ == 0)
         return true;
-    // A pair's gap shrinks by at most (move_i + grow_i) + (move_j + grow_j); the list holds every
-    // gap below the skin, so it stays complete while each particle's share stays below skin/2.
     const double halfSkin = 0.5 * skin_;
     const std::size_t n = p.size();
     bool exceeded = false;
 #pragma omp parallel for reduction(|| : exceeded) schedule(static) if (n >= minimumParallelSize)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double dx = p.x[i] - builtX_[i], dy = p.y[i] - builtY_[i], dz = p.z[i] - builtZ_[i];
-        const double growth = std::max(0.0, p.radius[i] - builtRadius_[i]);
-        const double budget = halfSkin - growth;
-        if (budget <= 0.0 || dx * dx + dy * dy + dz * dz > budget * budget)
-            exceeded = true;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        exceeded = exceeded || beyondHalfSkin(p.x[i] - builtX_[i], p.y[i] - builtY_[i], p.z[i] - builtZ_[i],
+                                              p.radius[i] - builtRadius_[i], halfSkin);
     return exceeded;
 }
 
@@ -104,10 +98,14 @@ void NeighbourList::rebuild(const ParticleData& p)
     for (std::size_t j = 0; j < n; ++j)
         transposedStart_[j + 1] += transposedStart_[j];
     transposedPair_.resize(partner_.size());
+    transposedFirst_.resize(partner_.size());
     std::vector<std::size_t> fill(transposedStart_.begin(), transposedStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
-            transposedPair_[fill[static_cast<std::size_t>(partner_[k])]++] = k;
+        for (std::size_t k = rowStart_[i]; k < rowStart_[i + 1]; ++k) {
+            const std::size_t t = fill[static_cast<std::size_t>(partner_[k])]++;
+            transposedPair_[t] = k;
+            transposedFirst_[t] = static_cast<int>(i);
+        }
 
     builtX_ = p.x;
     builtY_ = p.y;

@@ -98,14 +98,13 @@ private:
     // Rebuilds the neighbour list and wall candidates when needed; particlesBeyondSkin is the
     // particles' part of that test when the caller has made it (firstHalfStep).
     void updateContactSearch(std::optional<bool> particlesBeyondSkin = std::nullopt);
-    // Velocity half-kick and drift of every particle, force sums cleared, and (with
-    // checkNeighbourList) whether some particle moved or grew beyond its share of the skin.
+    // Velocity half-kick and drift of every particle, and (with checkNeighbourList) whether some particle moved or grew beyond its share of the skin.
     bool firstHalfStep(bool checkNeighbourList);
     // Forces, torques and wall reactions (ForceSweep.cpp); with halfKickAfterwards each particle
     // also gets the second half-kick of velocity Verlet as soon as its force is complete.
-    // forcesCleared: the sums are zero already (firstHalfStep did it).
-    void evaluateForces(bool halfKickAfterwards, bool forcesCleared = false,
-                        std::optional<bool> particlesBeyondSkin = std::nullopt);
+    void evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin = std::nullopt);
+    // The packed copies the force sweep reads (PairContact.hpp), from particles_.
+    void packForSweep(bool threaded);
 
     ParticleData particles_;
     MaterialTable materials_;
@@ -127,6 +126,7 @@ private:
         bool touching = false;
     };
     std::vector<CrossPair> crossPairs_; // indexed by pair; only the cross pairs are written
+    SweepParticles sweep_;              // packed copies of the particles for the force sweep
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;
     bool forcesCurrent_ = false;

@@ -1,5 +1,5 @@
 // One velocity-Verlet step in two sweeps over the particles: the first half-step (half-kick,
-// drift, cleared force sums, neighbour-list test) and the force sweep (ForceSweep.cpp), which
+// drift, neighbour-list test) and the force sweep (ForceSweep.cpp), which
 // ends with each particle's second half-kick. A settled bed has only a few pairs per particle, so
 // every extra pass over the particle arrays is a sizeable share of the step.
 #include "dem/DemSimulation.hpp"
@@ -21,7 +21,7 @@ bool DemSimulation::firstHalfStep(bool checkNeighbourList)
     const Vec3 g = settings_.gravity;
     const std::span<double> x = p.x, y = p.y, z = p.z, vx = p.vx, vy = p.vy, vz = p.vz, wx = p.wx, wy = p.wy,
                             wz = p.wz;
-    const std::span<double> fx = p.fx, fy = p.fy, fz = p.fz, tx = p.tx, ty = p.ty, tz = p.tz;
+    const std::span<const double> fx = p.fx, fy = p.fy, fz = p.fz, tx = p.tx, ty = p.ty, tz = p.tz;
     const std::span<const double> mass = p.mass, inertia = p.inertia, radius = p.radius;
     const NeighbourList::BuildReference built = neighbours_.buildReference();
     bool beyondSkin = false;
@@ -33,7 +33,6 @@ bool DemSimulation::firstHalfStep(bool checkNeighbourList)
             vx[i] += halfOverMass * fx[i] + half * g.x;
             vy[i] += halfOverMass * fy[i] + half * g.y;
             vz[i] += halfOverMass * fz[i] + half * g.z;
-            fx[i] = 0.0; fy[i] = 0.0; fz[i] = 0.0;
         }
 #pragma omp for simd schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
@@ -41,7 +40,6 @@ bool DemSimulation::firstHalfStep(bool checkNeighbourList)
             wx[i] += halfOverInertia * tx[i];
             wy[i] += halfOverInertia * ty[i];
             wz[i] += halfOverInertia * tz[i];
-            tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
         }
         // The same static schedule: each thread drifts the particles it has just kicked.
 #pragma omp for simd schedule(static)
@@ -80,7 +78,7 @@ void DemSimulation::step()
     if (growth_)
         growth_->apply(particles_, time_);
     // Forces at the new positions, then the second half-kick.
-    evaluateForces(true, true, checkHere ? std::optional<bool>(beyondSkin) : std::nullopt);
+    evaluateForces(true, checkHere ? std::optional<bool>(beyondSkin) : std::nullopt);
 }
 
 void DemSimulation::run(std::size_t steps)

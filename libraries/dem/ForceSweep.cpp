@@ -25,7 +25,42 @@
 
 namespace softgrain::dem {
 
-void DemSimulation::evaluateForces(bool halfKickAfterwards, bool forcesCleared, std::optional<bool> particlesBeyondSkin)
+void DemSimulation::packForSweep(bool threaded)
+{
+    // Short loops of few arrays each (see firstHalfStep).
+    const ParticleData& p = particles_;
+    const std::size_t n = p.size();
+    sweep_.position.resize(n);
+    sweep_.motion.resize(n);
+    sweep_.load.resize(n);
+    const std::span<PackedPosition> position = sweep_.position;
+    const std::span<PackedMotion> motion = sweep_.motion;
+    const std::span<PackedLoad> load = sweep_.load;
+#pragma omp parallel if (threaded)
+    {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            position[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
+            load[i] = {};
+        }
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            motion[i].vx = p.vx[i];
+            motion[i].vy = p.vy[i];
+            motion[i].vz = p.vz[i];
+            motion[i].mass = p.mass[i];
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            motion[i].wx = p.wx[i];
+            motion[i].wy = p.wy[i];
+            motion[i].wz = p.wz[i];
+            motion[i].material = p.material[i];
+        }
+    }
+}
+
+void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin)
 {
     updateContactSearch(particlesBeyondSkin);
     ParticleData& p = particles_;
@@ -35,6 +70,9 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, bool forcesCleared, 
     const auto partner = neighbours_.partner();
     const auto history = neighbours_.contactHistory();
     const bool threaded = n >= settings_.minimumParticlesForThreads;
+    packForSweep(threaded);
+    const std::span<PackedLoad> load = sweep_.load;
+    const std::span<PackedMotion> motion = sweep_.motion;
     if (threaded && omp_get_max_threads() > 1 && crossPairs_.size() < partner.size())
         crossPairs_.resize(partner.size());
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
@@ -42,10 +80,10 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, bool forcesCleared, 
     // array addresses in registers.
     const std::span<double> fx = p.fx, fy = p.fy, fz = p.fz, tx = p.tx, ty = p.ty, tz = p.tz;
     const std::span<double> vx = p.vx, vy = p.vy, vz = p.vz, wx = p.wx, wy = p.wy, wz = p.wz;
-    const std::span<const double> mass = p.mass, inertia = p.inertia;
+    const std::span<const double> inertia = p.inertia;
 
     withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
-        const PairContact pairContact(p, elasticity_, damping, tangential, rolling, dt);
+        const PairContact pairContact(sweep_, elasticity_, damping, tangential, rolling, dt);
 
         // Wall contacts of particle a (index i), added to its force and torque.
         const auto wallContacts = [&](std::size_t i, const RowParticle& a, Vec3& force, Vec3& torque,
@@ -107,11 +145,6 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, bool forcesCleared, 
             const auto thread = static_cast<std::size_t>(omp_get_thread_num());
             const std::size_t begin = n * thread / threads, end = n * (thread + 1) / threads;
             WallContactScratch& scratch = scratch_[thread];
-            if (!forcesCleared)
-                for (std::size_t i = begin; i < end; ++i) {
-                    fx[i] = 0.0; fy[i] = 0.0; fz[i] = 0.0;
-                    tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
-                }
             if (threads > 1) {
                 // The cross pairs into this block, at the front of each particle's chain.
                 const auto transposedStart = neighbours_.transposedStart();
@@ -132,14 +165,13 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, bool forcesCleared, 
                             torque += c.result.torqueSecond;
                         }
                     }
-                    fx[j] = force.x; fy[j] = force.y; fz[j] = force.z;
-                    tx[j] = torque.x; ty[j] = torque.y; tz[j] = torque.z;
+                    load[j] = {force, torque};
                 }
 #pragma omp barrier
             }
             for (std::size_t i = begin; i < end; ++i) {
                 const RowParticle a = pairContact.row(i);
-                Vec3 force{fx[i], fy[i], fz[i]}, torque{tx[i], ty[i], tz[i]};
+                Vec3 force = load[i].force, torque = load[i].torque; // from earlier rows
                 for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
                     const auto j = static_cast<std::size_t>(partner[k]);
                     if (j >= end) {
@@ -156,21 +188,38 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, bool forcesCleared, 
                         continue;
                     force += r.force;
                     torque += r.torqueFirst;
-                    fx[j] -= r.force.x; fy[j] -= r.force.y; fz[j] -= r.force.z;
-                    tx[j] += r.torqueSecond.x; ty[j] += r.torqueSecond.y; tz[j] += r.torqueSecond.z;
+                    load[j].force -= r.force;
+                    load[j].torque += r.torqueSecond;
                 }
                 wallContacts(i, a, force, torque, scratch);
-                fx[i] = force.x; fy[i] = force.y; fz[i] = force.z;
-                tx[i] = torque.x; ty[i] = torque.y; tz[i] = torque.z;
+                // Results go to the packed copies first (lines already in cache; no later row
+                // reads particle i) and to ParticleData in the short loops below.
+                load[i] = {force, torque};
                 if (halfKickAfterwards) {
                     // The second half-kick of velocity Verlet, as soon as the force is complete.
-                    const double overMass = halfStep / mass[i], overInertia = halfStep / inertia[i];
-                    vx[i] = a.velocity.x + (overMass * force.x + halfStep * gravity.x);
-                    vy[i] = a.velocity.y + (overMass * force.y + halfStep * gravity.y);
-                    vz[i] = a.velocity.z + (overMass * force.z + halfStep * gravity.z);
-                    wx[i] = a.angularVelocity.x + overInertia * torque.x;
-                    wy[i] = a.angularVelocity.y + overInertia * torque.y;
-                    wz[i] = a.angularVelocity.z + overInertia * torque.z;
+                    const double overMass = halfStep / a.mass, overInertia = halfStep / inertia[i];
+                    PackedMotion& m = motion[i];
+                    m.vx = a.velocity.x + (overMass * force.x + halfStep * gravity.x);
+                    m.vy = a.velocity.y + (overMass * force.y + halfStep * gravity.y);
+                    m.vz = a.velocity.z + (overMass * force.z + halfStep * gravity.z);
+                    m.wx = a.angularVelocity.x + overInertia * torque.x;
+                    m.wy = a.angularVelocity.y + overInertia * torque.y;
+                    m.wz = a.angularVelocity.z + overInertia * torque.z;
+                }
+            }
+            // Back to the struct-of-arrays state, each thread its own block.
+            for (std::size_t i = begin; i < end; ++i) {
+                fx[i] = load[i].force.x; fy[i] = load[i].force.y; fz[i] = load[i].force.z;
+            }
+            for (std::size_t i = begin; i < end; ++i) {
+                tx[i] = load[i].torque.x; ty[i] = load[i].torque.y; tz[i] = load[i].torque.z;
+            }
+            if (halfKickAfterwards) {
+                for (std::size_t i = begin; i < end; ++i) {
+                    vx[i] = motion[i].vx; vy[i] = motion[i].vy; vz[i] = motion[i].vz;
+                }
+                for (std::size_t i = begin; i < end; ++i) {
+                    wx[i] = motion[i].wx; wy[i] = motion[i].wy; wz[i] = motion[i].wz;
                 }
             }
         }

@@ -1,9 +1,12 @@
 #pragma once
-// The particle-particle contact of the force sweep: the kinematics of a pair (i, j) read from the
-// struct-of-arrays state, and its Hertz-Mindlin response. The first particle of a row is loaded
-// once for all its pairs (RowParticle); only the partner is read per pair. The call is forced
-// inline: the sweep calls it from two places (its own rows and the pairs that cross a thread's
-// block), and an out-of-line call reloads every array address per pair.
+// The particle-particle contact of the force sweep: the kinematics of a pair (i, j) and its
+// Hertz-Mindlin response. The sweep reads the particles from packed copies made at the start of
+// each force evaluation (SweepParticles), not from the struct-of-arrays ParticleData: a partner
+// j is a gather, and the (x, y, z, r) of the overlap test are then one cache line instead of four
+// (the velocities, mass and material of a touching partner one more instead of eight). The first
+// particle of a row is loaded once for all its pairs (RowParticle). The call is forced inline:
+// the sweep calls it from two places (its own rows and the pairs that cross a thread's block),
+// and an out-of-line call reloads every array address per pair.
 #include "dem/ContactKernel.hpp"
 #include "dem/EffectiveProperties.hpp"
 #include "dem/ParticleData.hpp"
@@ -11,8 +14,29 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace softgrain::dem {
+
+// What the overlap test of a pair reads.
+struct alignas(32) PackedPosition {
+    double x = 0.0, y = 0.0, z = 0.0, radius = 0.0;
+};
+// What the force of a touching pair reads besides the positions.
+struct alignas(64) PackedMotion {
+    double vx = 0.0, vy = 0.0, vz = 0.0, mass = 0.0, wx = 0.0, wy = 0.0, wz = 0.0;
+    int material = 0;
+};
+// The sums a particle receives as the second particle of earlier rows' pairs.
+struct alignas(64) PackedLoad {
+    Vec3 force, torque;
+};
+
+struct SweepParticles {
+    std::vector<PackedPosition> position;
+    std::vector<PackedMotion> motion;
+    std::vector<PackedLoad> load;
+};
 
 struct RowParticle {
     Vec3 position, velocity, angularVelocity;
@@ -29,27 +53,27 @@ struct PairResult {
 template <class Damping, class Tangential, class Rolling>
 class PairContact {
 public:
-    PairContact(const ParticleData& p, const PairElasticityTable& elasticity, const Damping& damping,
+    PairContact(const SweepParticles& p, const PairElasticityTable& elasticity, const Damping& damping,
                 const Tangential& tangential, const Rolling& rolling, double dt)
-        : x_(p.x.data()), y_(p.y.data()), z_(p.z.data()), vx_(p.vx.data()), vy_(p.vy.data()), vz_(p.vz.data()),
-          wx_(p.wx.data()), wy_(p.wy.data()), wz_(p.wz.data()), radius_(p.radius.data()), mass_(p.mass.data()),
-          material_(p.material.data()), elasticity_(elasticity), damping_(damping), tangential_(tangential),
-          rolling_(rolling), dt_(dt)
+        : position_(p.position.data()), motion_(p.motion.data()), elasticity_(elasticity), damping_(damping),
+          tangential_(tangential), rolling_(rolling), dt_(dt)
     {
     }
 
     [[nodiscard]] RowParticle row(std::size_t i) const
     {
-        return {{x_[i], y_[i], z_[i]}, {vx_[i], vy_[i], vz_[i]}, {wx_[i], wy_[i], wz_[i]},
-                radius_[i], mass_[i], material_[i]};
+        const PackedPosition& q = position_[i];
+        const PackedMotion& m = motion_[i];
+        return {{q.x, q.y, q.z}, {m.vx, m.vy, m.vz}, {m.wx, m.wy, m.wz}, q.radius, m.mass, m.material};
     }
 
     // The pair (a, j): false when it does not touch (its spring, if any, is then cleared).
     [[gnu::always_inline]] inline bool operator()(const RowParticle& a, std::size_t j, Vec3& shear,
                                                   PairResult& out) const
     {
-        const double dx = a.position.x - x_[j], dy = a.position.y - y_[j], dz = a.position.z - z_[j];
-        const double radiusJ = radius_[j];
+        const PackedPosition& q = position_[j];
+        const double dx = a.position.x - q.x, dy = a.position.y - q.y, dz = a.position.z - q.z;
+        const double radiusJ = q.radius;
         const double reach = a.radius + radiusJ;
         const double distance2 = dx * dx + dy * dy + dz * dz;
         if (distance2 >= reach * reach) {
@@ -66,14 +90,15 @@ public:
         // Lever arms to the middle of the overlap: they add up to the centre distance, so the
         // pair conserves angular momentum.
         const double armI = a.radius - 0.5 * c.overlap, armJ = radiusJ - 0.5 * c.overlap;
-        const Vec3 wj{wx_[j], wy_[j], wz_[j]};
+        const PackedMotion& m = motion_[j];
+        const Vec3 wj{m.wx, m.wy, m.wz};
         c.relativeVelocity = (a.velocity - armI * cross(a.angularVelocity, c.normal)) -
-                             (Vec3{vx_[j], vy_[j], vz_[j]} + armJ * cross(wj, c.normal));
+                             (Vec3{m.vx, m.vy, m.vz} + armJ * cross(wj, c.normal));
         c.relativeAngularVelocity = a.angularVelocity - wj;
         c.effectiveRadius = reducedValue(a.radius, radiusJ);
-        c.effectiveMass = reducedValue(a.mass, mass_[j]);
+        c.effectiveMass = reducedValue(a.mass, m.mass);
         const ContactResponse r =
-            hertzMindlin(damping_, tangential_, rolling_, elasticity_(a.material, material_[j]), c, shear, dt_);
+            hertzMindlin(damping_, tangential_, rolling_, elasticity_(a.material, m.material), c, shear, dt_);
         out.force = r.force;
         const Vec3 normalCrossTangential = cross(c.normal, r.tangentialForce);
         out.torqueFirst = -armI * normalCrossTangential + r.rollingTorque;
@@ -82,8 +107,8 @@ public:
     }
 
 private:
-    const double *x_, *y_, *z_, *vx_, *vy_, *vz_, *wx_, *wy_, *wz_, *radius_, *mass_;
-    const int* material_;
+    const PackedPosition* position_;
+    const PackedMotion* motion_;
     const PairElasticityTable& elasticity_;
     Damping damping_;
     Tangential tangential_;

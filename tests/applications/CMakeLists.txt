@@ -2,3 +2,6 @@
 add_test(NAME caseSweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/caseSweep_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/caseSweep)
 set_tests_properties(caseSweep PROPERTIES TIMEOUT 300)
 set_tests_properties(caseSweep PROPERTIES ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+# packParticles on a small finger: counts, solid fraction, overlaps from 0/particles; refusals.
+add_test(NAME packParticles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packParticles_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/packParticles)
+set_tests_properties(packParticles PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")

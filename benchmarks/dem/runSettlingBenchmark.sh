@@ -12,6 +12,9 @@
 # untimed steps after reading it back, then STEPS timed steps) on 1 and on 2 threads / ranks, the
 # faster of two runs counting (the machine may be shared). Printed: particle-steps per second per
 # core, the ratio, the 2-thread speed-up and both solid fractions of the bed's core.
+# SETTLED_DIR=<an earlier work directory> skips the settling and times the settled beds
+# (settled_softgrain.data, settled_liggghts.data) that an earlier run of this script left there:
+# the timing alone takes minutes where the settling takes most of the run on a busy machine.
 # Needs: apt-get install -y --no-install-recommends liggghts (recommended packages would remove
 # libvtk9-dev), python3, and a configured build (it builds demSettlingBenchmark in build-dem).
 set -euo pipefail
@@ -51,6 +54,10 @@ faster() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
 
 echo "== initial lattice"
 python3 "$here/settlingScene.py" lattice initial.data
+if [ -n "${SETTLED_DIR:-}" ]; then
+    echo "== settled beds from $SETTLED_DIR (not settled again)"
+    cp "$SETTLED_DIR/settled_softgrain.data" "$SETTLED_DIR/settled_liggghts.data" .
+else
 echo "== settling in each code ($settleThreads threads / ranks): $stageA steps at 4 g, $stageB + $stageC at 1 g"
 OMP_NUM_THREADS=$settleThreads "$driver" initial.data "$stageA" --gravity 39.24 --write stageA_softgrain.data
 OMP_NUM_THREADS=$settleThreads "$driver" stageA_softgrain.data "$stageB" --write stageB_softgrain.data
@@ -61,8 +68,9 @@ liggghtsRun "$settleThreads" stageA_liggghts.data 0 "$stageB" stageB_liggghts.du
 python3 "$here/settlingScene.py" dumpToData stageB_liggghts.dump stageB_liggghts.data
 liggghtsRun "$settleThreads" stageB_liggghts.data 0 "$stageC" settled_liggghts.dump log.stageC_liggghts 9.81
 python3 "$here/settlingScene.py" dumpToData settled_liggghts.dump settled_liggghts.data
+fi
 
-echo "== timing $steps steps of each settled bed, best of two runs"
+echo "== timing $steps steps of each settled bed, best of two runs (load average: $(cut -d' ' -f1-3 /proc/loadavg))"
 for threads in 1 2; do
     for run in 1 2; do
         OMP_NUM_THREADS=$threads "$driver" settled_softgrain.data "$steps" --warmup "$warmup" \
@@ -98,3 +106,4 @@ print("%-24s %14.4f %14.4f" % ("solid fraction (core)", phiSg, phiLig))
 print("%-24s %14.4f %14.4f" % ("bed height, m", topSg, topLig))
 print("ratio softgrain/LIGGGHTS per core: 1 core %.2f, 2 cores %.2f" % (sg1 / li1, sg2 / li2))
 PY
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -60,6 +60,9 @@ ControlSettings readControl(const Dictionary& d)
         const Dictionary& f = d.subDict("failure");
         c.limits.maxOverlapFraction = f.found("maxOverlapFraction") ? f.getInRange("maxOverlapFraction", 0, 1, true) : c.limits.maxOverlapFraction;
         c.limits.energyGrowthFactor = f.getPositiveOrDefault("energyGrowthFactor", c.limits.energyGrowthFactor);
+        c.limits.maxHourglassFraction = f.found("maxHourglassFraction") ? f.getInRange("maxHourglassFraction", 0, 1, true) : c.limits.maxHourglassFraction;
+        c.limits.maxKineticToInternal = f.getOrDefault<double>("maxKineticToInternal", c.limits.maxKineticToInternal);
+        if (c.limits.maxKineticToInternal < 0) throw f.error("maxKineticToInternal", "expected a ratio >= 0 (0: not checked)");
     }
     if (c.writeInterval > c.endTime) throw d.error("writeInterval", "is longer than endTime: nothing would be written");
     return c;

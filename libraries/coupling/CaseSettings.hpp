@@ -52,6 +52,16 @@ struct QuasiStaticSettings {
 struct FailureLimits {
     double maxOverlapFraction = 0.5;   // largest overlap / radius before the run stops
     double energyGrowthFactor = 100;   // total energy above this times the work put in
+    // Hourglass modes of the one-point membrane element holding more than this fraction of its
+    // strain energy, measured at physical stabilisation (fem physicalHourglassEnergy): the
+    // zero-energy modes have grown (control off or too weak). 1 switches the check off. With
+    // physical control a point load on a two-element-thick plate gives 0.57, control off 0.99
+    // (tests/coupling/StabilityDetectionTest.cpp).
+    double maxHourglassFraction = 0.9;
+    // Kinetic over stored energy above this once the actuation is complete: not quasi-static
+    // (too much mass scaling, too short a load time). 0: not checked (the default: dynamic runs
+    // are legitimate; the stability map and quasi-static studies switch it on).
+    double maxKineticToInternal = 0;
 };
 
 struct ControlSettings {

@@ -8,6 +8,7 @@
 
 #include "dem/TimeStep.hpp"
 #include "fem/Eigenstrain.hpp"
+#include "fem/HexGeometry.hpp"
 
 namespace softgrain::coupling {
 namespace {
@@ -89,6 +90,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);
     wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall());
 
+    for (const auto& hex : mesh_.hexes) membraneVolume_ += fem::uniformGradient(fem::gatherNodes(mesh_.nodes, hex)).volume;
     setUpActuation();
     chooseTimeSteps();
     // Forces of the initial state: the first sub-step's kick uses them, and stage 2 passes on
@@ -238,6 +240,8 @@ Diagnostics CoupledSolver::diagnostics() const
     const auto& e = fem_->energy();
     d.femKinetic = e.kinetic;
     d.femInternal = e.internal + e.hourglass;
+    d.femStrain = e.internal;
+    d.femHourglassPhysical = fem_->physicalHourglassEnergy();
     d.femExternalWork = e.externalWork;
     d.eigenstrainWork = e.eigenstrainWork;
     d.femBalanceError = e.relativeBalanceError();
@@ -292,6 +296,14 @@ std::size_t CoupledSolver::particlesOutside() const
 
 void CoupledSolver::checkHealth(const Diagnostics& d) const
 {
+    checkFinite();
+    checkOverlap(d);
+    checkHourglass(d);
+    checkQuasiStatic(d);
+}
+
+void CoupledSolver::checkFinite() const
+{
     const auto& p = dem_->particles();
     char where[256];
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -300,12 +312,44 @@ void CoupledSolver::checkHealth(const Diagnostics& d) const
                           static_cast<long long>(cycles()));
             throw SimulationFailure(std::string(where) + ": the DEM step is above its stable limit; lower timeStep/demSafetyFactor or the particle stiffness");
         }
-    if (d.largestOverlapFraction > settings_.control.limits.maxOverlapFraction) {
-        const auto i = d.largestOverlapParticle;
-        std::snprintf(where, sizeof where, "particle %zu at (%.4g, %.4g, %.4g) m overlaps by %.3g of its radius at t = %.6g s, above failure/maxOverlapFraction = %.3g",
-                      i, p.x[i], p.y[i], p.z[i], d.largestOverlapFraction, time(), settings_.control.limits.maxOverlapFraction);
-        throw SimulationFailure(std::string(where) + ": contacts too soft for the load (particleStiffnessScaling too small?) or particles tunnelling");
-    }
+}
+
+void CoupledSolver::checkOverlap(const Diagnostics& d) const
+{
+    if (d.largestOverlapFraction <= settings_.control.limits.maxOverlapFraction) return;
+    const auto& p = dem_->particles();
+    const auto i = d.largestOverlapParticle;
+    char where[256];
+    std::snprintf(where, sizeof where, "particle %zu at (%.4g, %.4g, %.4g) m overlaps by %.3g of its radius at t = %.6g s, above failure/maxOverlapFraction = %.3g",
+                  i, p.x[i], p.y[i], p.z[i], d.largestOverlapFraction, time(), settings_.control.limits.maxOverlapFraction);
+    throw SimulationFailure(std::string(where) + ": contacts too soft for the load (particleStiffnessScaling too small?) or particles tunnelling");
+}
+
+void CoupledSolver::checkHourglass(const Diagnostics& d) const
+{
+    const double limit = settings_.control.limits.maxHourglassFraction;
+    // Below the FEM's own energy floor the fraction is noise (the first cycles of a run).
+    const double floor = 1e-8 * fem::smallStrainModuli(settings_.membrane.material).young * membraneVolume_;
+    if (limit >= 1 || d.femStrain + d.femHourglassPhysical < floor || d.hourglassFraction() <= limit) return;
+    char what[512];
+    std::snprintf(what, sizeof what,
+                  "the membrane's hourglass modes hold %.3g of its strain energy at t = %.6g s (%.3g J at physical stabilisation against %.3g J of strain energy), "
+                  "above failure/maxHourglassFraction = %.3g: the one-point element's zero-energy modes have grown. Switch hourglass control on "
+                  "(constant/materialProperties membrane/hourglass { type stiffness; coefficient 1; }) or use formulation fBar",
+                  d.hourglassFraction(), time(), d.femHourglassPhysical, d.femStrain, limit);
+    throw SimulationFailure(what);
+}
+
+void CoupledSolver::checkQuasiStatic(const Diagnostics& d) const
+{
+    const double limit = settings_.control.limits.maxKineticToInternal;
+    if (limit <= 0 || time() < settings_.actuation.actuationTime || d.kineticToInternal() <= limit) return;
+    char what[512];
+    std::snprintf(what, sizeof what,
+                  "the run is not quasi-static: kinetic energy %.3g times the stored energy at t = %.6g s, after the actuation (%g s), above "
+                  "failure/maxKineticToInternal = %.3g. Less membraneMassScaling or particleDensityScaling, a longer actuationTime, or more damping",
+                  d.kineticToInternal(), time(), settings_.actuation.actuationTime, limit);
+    throw SimulationFailure(what);
 }
 
 } // namespace softgrain::coupling

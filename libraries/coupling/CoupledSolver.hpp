@@ -33,6 +33,13 @@ struct TimeSteps {
 struct Diagnostics {
     double demKinetic = 0, contactElastic = 0;
     double femKinetic = 0, femInternal = 0, femExternalWork = 0, femBalanceError = 0, eigenstrainWork = 0;
+    double femStrain = 0;                // the membrane's strain energy, hourglass part excluded
+    double femHourglassPhysical = 0;     // its hourglass modes' energy at physical stabilisation
+    double hourglassFraction() const
+    {
+        const double total = femStrain + femHourglassPhysical;
+        return total > 0 ? femHourglassPhysical / total : 0.0;
+    }
     double largestOverlapFraction = 0;   // overlap / radius, particle pairs and membrane contacts
     std::size_t largestOverlapParticle = 0;
     double largestParticleSpeed = 0;
@@ -61,8 +68,16 @@ public:
     std::int64_t cycles() const { return fem_->stepCount(); }
     const TimeSteps& timeSteps() const { return steps_; }
     Diagnostics diagnostics() const;
-    // Throws SimulationFailure naming what failed: NaN, excessive overlap, particles outside.
+    // Throws SimulationFailure naming what failed and what to change: the checks below, in order.
     void checkHealth(const Diagnostics& d) const;
+    // A particle position or velocity is NaN or infinite (the DEM step above its stable limit).
+    void checkFinite() const;
+    // The largest overlap above failure/maxOverlapFraction (contacts too soft, or tunnelling).
+    void checkOverlap(const Diagnostics& d) const;
+    // The membrane's hourglass modes above failure/maxHourglassFraction of its strain energy.
+    void checkHourglass(const Diagnostics& d) const;
+    // Kinetic over stored energy above failure/maxKineticToInternal after the actuation.
+    void checkQuasiStatic(const Diagnostics& d) const;
     // Particles whose centre is not inside its own chamber's deformed cavity.
     std::size_t particlesOutside() const;
 
@@ -90,6 +105,7 @@ private:
     std::optional<std::size_t> endBoard_;
     TimeSteps steps_;
     std::vector<std::string> chamberGroups_;
+    double membraneVolume_ = 0;   // reference volume, for the hourglass check's energy floor
 };
 
 } // namespace softgrain::coupling

@@ -106,6 +106,24 @@ inline Eigen::Matrix3d trackRotation(const Eigen::Matrix3d& F, Eigen::Quaternion
     return R;
 }
 
+// Stored energy of the stiffness hourglass control for the local hourglass displacements q
+// (q = gamma . local displacement), and its gradient dE/dq in `generalised`.
+inline double hourglassStiffnessEnergy(const OnePointElement& el, const Eigen::Matrix<double, 3, 4>& q, Eigen::Matrix<double, 3, 4>& generalised)
+{
+    generalised = el.hourglassStiffness.cwiseProduct(q);
+    double energy = 0.5 * generalised.cwiseProduct(q).sum();
+    for (const auto& pair : kBendingPairs) {
+        const double e1 = q(pair[0], pair[1]) * el.strainScale(pair[0], pair[1]);
+        const double e2 = q(pair[2], pair[3]) * el.strainScale(pair[2], pair[3]);
+        const double s1 = el.pairDiagonal * e1 + el.pairOffDiagonal * e2;
+        const double s2 = el.pairOffDiagonal * e1 + el.pairDiagonal * e2;
+        energy += 0.5 * (s1 * e1 + s2 * e2);
+        generalised(pair[0], pair[1]) += s1 * el.strainScale(pair[0], pair[1]);
+        generalised(pair[2], pair[3]) += s2 * el.strainScale(pair[2], pair[3]);
+    }
+    return energy;
+}
+
 template <class MaterialModel>
 inline ElementResponse evaluateOnePoint(const OnePointElement& el, const MaterialModel& material, const Matrix38& x, const Matrix38& v, double eps, HourglassType hourglassType,
                                         Eigen::Quaterniond& rotation, int rotationIterations)
@@ -126,17 +144,8 @@ inline ElementResponse evaluateOnePoint(const OnePointElement& el, const Materia
         const Eigen::Matrix3d toLocal = el.localAxes.transpose() * R.transpose();
         // q = gamma . (local displacement); gamma . X = 0 (X is a linear field), so only x enters.
         const Eigen::Matrix<double, 3, 4> q = toLocal * (x * el.hourglassVectors.transpose());
-        Eigen::Matrix<double, 3, 4> generalised = el.hourglassStiffness.cwiseProduct(q);   // dE/dq
-        r.hourglassEnergy = 0.5 * generalised.cwiseProduct(q).sum();
-        for (const auto& pair : kBendingPairs) {
-            const double e1 = q(pair[0], pair[1]) * el.strainScale(pair[0], pair[1]);
-            const double e2 = q(pair[2], pair[3]) * el.strainScale(pair[2], pair[3]);
-            const double s1 = el.pairDiagonal * e1 + el.pairOffDiagonal * e2;
-            const double s2 = el.pairOffDiagonal * e1 + el.pairDiagonal * e2;
-            r.hourglassEnergy += 0.5 * (s1 * e1 + s2 * e2);
-            generalised(pair[0], pair[1]) += s1 * el.strainScale(pair[0], pair[1]);
-            generalised(pair[2], pair[3]) += s2 * el.strainScale(pair[2], pair[3]);
-        }
+        Eigen::Matrix<double, 3, 4> generalised;
+        r.hourglassEnergy = hourglassStiffnessEnergy(el, q, generalised);
         r.force.noalias() += toLocal.transpose() * (generalised * el.hourglassVectors);
     } else {
         // Viscous: velocities of linear fields (rigid rotation included) are orthogonal to gamma.

@@ -136,6 +136,12 @@ public:
     double criticalTimeStep() const;
     double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStep(); }
 
+    // The energy the one-point element's hourglass modes would store under the physical
+    // stabilisation (stiffness, coefficient 1), whatever control the run uses: with physical
+    // control it is the stored hourglass energy; with weak or no control it measures how far the
+    // zero-energy modes have grown unresisted. 0 for the 2x2x2 formulations. One element sweep.
+    double physicalHourglassEnergy() const;
+
     SolverState saveState() const { return state_; }
     void restoreState(const SolverState& state);
 

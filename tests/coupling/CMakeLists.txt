@@ -3,3 +3,8 @@ target_link_libraries(couplingTests PRIVATE softgrain::coupling GTest::gtest_mai
 target_compile_definitions(couplingTests PRIVATE GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>")
 add_dependencies(couplingTests gripperMesh)
 gtest_discover_tests(couplingTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+# The stability map's failure detection (docs/stabilityMap.md).
+add_executable(stabilityDetectionTests StabilityDetectionTest.cpp)
+target_link_libraries(stabilityDetectionTests PRIVATE softgrain::coupling GTest::gtest_main)
+gtest_discover_tests(stabilityDetectionTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

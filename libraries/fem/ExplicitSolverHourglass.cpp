@@ -1,0 +1,36 @@
+// ExplicitSolver, part 4: how far the one-point element's hourglass modes have grown, measured
+// against the physical stabilisation whatever control the run uses (for the coupled solver's
+// health check: with hourglass control off, those modes cost nothing and grow unseen).
+#include "fem/ExplicitSolver.hpp"
+
+#include "fem/NodalAccess.hpp"
+
+namespace softgrain::fem {
+
+using namespace detail;
+
+double ExplicitSolver::physicalHourglassEnergy() const
+{
+    if (options_.formulation != Formulation::onePointHourglass) return 0.0;
+    const bool physical = options_.hourglass.type == HourglassType::stiffness && options_.hourglass.coefficient == 1.0;
+    const HourglassControl reference{HourglassType::stiffness, 1.0};
+    double energy = 0;
+    for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
+        const mesh::Hex& hex = mesh_.hexes[e];
+        // The element data at physical stiffness: the run's own when it uses it, else rebuilt
+        // from the reference mesh (this runs at health checks only, not every step).
+        const OnePointElement rebuilt = physical ? OnePointElement{} : makeOnePointElement(gatherNodes(mesh_.nodes, hex), moduli_, elementDensity_[e], reference);
+        const OnePointElement& el = physical ? onePoint_[e] : rebuilt;
+        const Matrix38 x = gather(state_.position, hex);
+        // The co-rotated frame as the stiffness control tracks it; a copy, converged further, for
+        // the viscous control, which does not track one.
+        Eigen::Quaterniond rotation = state_.elementRotation[e];
+        const Eigen::Matrix3d R = trackRotation(x * el.gradient.transpose(), rotation, physical ? 0 : 20);
+        const Eigen::Matrix<double, 3, 4> q = el.localAxes.transpose() * R.transpose() * (x * el.hourglassVectors.transpose());
+        Eigen::Matrix<double, 3, 4> generalised;
+        energy += hourglassStiffnessEnergy(el, q, generalised);
+    }
+    return energy;
+}
+
+} // namespace softgrain::fem

@@ -1,0 +1,259 @@
+// Where each speed knob of the coupled solver fails, and that the solver says so (the stability
+// map, tutorials/stabilityMap, docs/stabilityMap.md). Each failure is provoked on a small scene
+// of its own next to a control run with the knob in its safe range, which must not fail: a test
+// that passes with the failure switched off would prove nothing.
+#include <cmath>
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "coupling/CoupledSolver.hpp"
+#include "dem/TimeStep.hpp"
+#include "mesh/BoxMesh.hpp"
+
+using namespace softgrain;
+
+namespace {
+
+const dem::MaterialTable kPmma{{"pmma", 1180, 2.91e9, 0.38}};
+
+// A soft (Ecoflex) membrane plate 40 x 40 x 4 mm, its bottom fixed, its top the particles' wall;
+// PMMA particles, Hertz with restitution 0.5, no friction, no gravity, no actuation to speak of.
+coupling::CaseSettings plateSettings()
+{
+    coupling::CaseSettings s;
+    s.membrane.materialModel = "neoHookean";
+    s.membrane.material = fem::NeoHookean::fromShearAndPoisson(48100, 0.48);
+    s.membrane.density = 950;
+    const auto moduli = fem::smallStrainModuli(s.membrane.material);
+    s.membrane.contactYoungsModulus = moduli.young;
+    s.membrane.contactPoissonRatio = moduli.poisson;
+    s.particleMaterials = kPmma;
+    s.contactSelection = {"hertz", "restitution", "none", "none"};
+    dem::ModelCoefficients c;
+    c.set("restitution", 0.5);
+    s.contact = dem::makeContactModel(s.contactSelection, c);
+    s.actuation.mode = coupling::ActuationMode::shrinkage;
+    s.actuation.finalStrain = -1e-9;
+    s.actuation.actuationTime = 1;
+    s.boundary = {"zmin", "", {"zmax"}};
+    s.control.endTime = 1;
+    s.control.writeInterval = 1;
+    return s;
+}
+
+mesh::HexMesh plate(int cellsAcross = 10) { return mesh::boxMesh({-0.02, -0.02, 0.0}, {0.04, 0.04, 0.004}, {cellsAcross, cellsAcross, 2}); }
+
+// Runs `cycles` coupling cycles, checking health after each; returns the failure's message, if any.
+std::optional<std::string> runChecked(coupling::CoupledSolver& solver, int cycles, const std::function<void()>& afterCycle = {})
+{
+    try {
+        for (int c = 0; c < cycles; ++c) {
+            solver.advanceCycle();
+            if (afterCycle) afterCycle();
+            solver.checkHealth(solver.diagnostics());
+        }
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    return std::nullopt;
+}
+
+// The control run must run clean; the provoked one must stop, its message containing each of
+// `says` (what failed and which setting to change).
+void expectCleanControlAndNamedFailure(const std::optional<std::string>& control, const std::optional<std::string>& failure, const char* what,
+                                       std::initializer_list<const char*> says)
+{
+    EXPECT_FALSE(control) << *control;
+    ASSERT_TRUE(failure) << what << ": the run was not stopped";
+    std::printf("%s: %s\n", what, failure->c_str());
+    for (const char* needle : says) EXPECT_NE(failure->find(needle), std::string::npos) << *failure;
+}
+
+// (a) The DEM step. Two chains of five particles, each contact pressed 2% of a radius deep,
+// spring apart in free space above the plate. A fixed DEM step above the Rayleigh step is
+// refused before the first step, naming the limit (dem::checkTimeStep; the tangent Hertz stiffness of these contacts
+// gives 2/omega = 1.5 Rayleigh steps, so the refusal comes first). The control, at 0.8 of the
+// Rayleigh step (the largest the contact-time limit, 0.2 of the Hertz contact time at 1 m/s, lets
+// through), runs 400 steps without a failure and without energy growth: the particles'
+// kinetic plus contact energy stays below the contact energy they started with (restitution
+// 0.5 only removes energy).
+struct Chains {
+    std::optional<std::string> failure;
+    double initialEnergy = 0, largestEnergy = 0;
+};
+
+Chains pressedChains(double stepOverRayleigh)
+{
+    auto s = plateSettings();
+    s.control.timeStep.automatic = false;
+    s.control.timeStep.subCycles = 1;
+    s.control.quasiStatic.membraneMassScaling = 1e4;   // keeps the membrane's own step out of the way
+    const double r = 0.002;
+    s.control.timeStep.fixedDemStep = stepOverRayleigh * dem::rayleighTimeStep(r, kPmma[0]);
+    s.control.writeInterval = s.control.timeStep.fixedDemStep;
+    dem::ParticleData particles;
+    for (double y : {-0.006, 0.006})
+        for (int k = 0; k < 5; ++k) particles.addSphere({-0.008 + k * 1.96 * r, y, 0.012}, r, 0, kPmma, 1);
+    Chains c;
+    try {
+        coupling::CoupledSolver solver(s, plate(4), particles);
+        const auto energy = [&] { const auto d = solver.diagnostics(); return d.demKinetic + d.contactElastic; };
+        c.initialEnergy = energy();
+        c.failure = runChecked(solver, 400, [&] { c.largestEnergy = std::max(c.largestEnergy, energy()); });
+    } catch (const std::exception& e) {
+        c.failure = e.what();
+    }
+    return c;
+}
+
+TEST(StabilityDetection, DemStepAboveTheRayleighStepIsRefused)
+{
+    const Chains control = pressedChains(0.8);
+    EXPECT_FALSE(control.failure) << *control.failure;
+    std::printf("DEM step 0.8 x Rayleigh: particle energy at most %.4g of its initial %.4g J\n", control.largestEnergy / control.initialEnergy,
+                control.initialEnergy);
+    EXPECT_GT(control.initialEnergy, 0.0);
+    EXPECT_LE(control.largestEnergy, control.initialEnergy * (1 + 1e-9));
+    const Chains refused = pressedChains(2.0);
+    ASSERT_TRUE(refused.failure) << "2 Rayleigh steps were not refused";
+    std::printf("DEM step 2 x Rayleigh: %s\n", refused.failure->c_str());
+    EXPECT_NE(refused.failure->find("refused above 1 of the Rayleigh step"), std::string::npos) << *refused.failure;
+}
+
+// (b) The FEM step. A membrane plate (no particles) restored, as from a tampered restart, with a
+// FEM step 1.5 times its critical step: the membrane's energy check stops it within 200 steps,
+// saying the step is above the stability limit. The control at 0.9 of the critical step runs.
+std::optional<std::string> plateAtFemStep(double stepOverCritical)
+{
+    auto s = plateSettings();
+    s.actuation.finalStrain = -0.05;    // something to move: 5% shrinkage over 2 ms
+    s.actuation.actuationTime = 2e-3;
+    coupling::CoupledSolver solver(s, plate(), dem::ParticleData{});
+    const double step = stepOverCritical * solver.timeSteps().femCritical;
+    solver.restoreTimeSteps(step / solver.timeSteps().subCycles, step);
+    return runChecked(solver, 200);
+}
+
+TEST(StabilityDetection, FemStepAboveTheCriticalStepIsDetected)
+{
+    expectCleanControlAndNamedFailure(plateAtFemStep(0.9), plateAtFemStep(1.5), "FEM step 1.5 x critical", {"above the stability limit"});
+}
+
+// (c) The sub-cycle count. In automatic mode a large N does not lengthen the FEM step past the
+// membrane's stable step: the DEM step is shortened instead (N = 100: DEM step = stable / 100).
+// In fixed mode N x demTimeStep above the critical step is refused
+// (CoupledSolver.FixedStepAboveTheStableLimitIsRefused).
+TEST(StabilityDetection, LargeSubCycleCountShortensTheDemStepNotTheFemStep)
+{
+    auto s = plateSettings();
+    s.control.timeStep.subCycles = 100;
+    dem::ParticleData particles;
+    particles.addSphere({0.0, 0.0, 0.0065}, 0.002, 0, kPmma, 1);
+    coupling::CoupledSolver solver(s, plate(), particles);
+    const auto& t = solver.timeSteps();
+    EXPECT_LE(t.fem, solver.fem().stableTimeStep() * (1 + 1e-12));
+    EXPECT_NEAR(t.dem * t.subCycles, t.fem, 1e-15);
+    EXPECT_LT(t.dem, s.control.timeStep.demSafetyFactor * t.rayleigh);
+}
+
+// (d) Membrane mass scaling. The plate shrinks by 5% over 5 ms, undamped. Unscaled, its
+// lowest modes (periods of a few ms) follow the ramp: afterwards the kinetic energy stays below
+// 1% of the stored one (measured 0.74% at most). With its mass scaled by 100 the periods are
+// 10 times longer and the plate rings after the ramp with up to 46% of the stored energy as
+// kinetic energy: with failure/maxKineticToInternal = 0.1 the run stops saying it is not
+// quasi-static and naming the mass scaling.
+std::optional<std::string> shrinkingPlate(double massScaling)
+{
+    auto s = plateSettings();
+    s.actuation.finalStrain = -0.05;
+    s.actuation.actuationTime = 0.005;
+    s.control.quasiStatic.membraneMassScaling = massScaling;
+    s.control.limits.maxKineticToInternal = 0.1;
+    coupling::CoupledSolver solver(s, plate(), dem::ParticleData{});
+    return runChecked(solver, static_cast<int>(std::ceil(0.2 / solver.timeSteps().fem)));   // 0.2 s
+}
+
+TEST(StabilityDetection, MassScaledRunThatIsNotQuasiStaticIsDetected)
+{
+    expectCleanControlAndNamedFailure(shrinkingPlate(1), shrinkingPlate(100), "mass scaling 100", {"not quasi-static", "membraneMassScaling"});
+}
+
+// (e) Particle stiffness scaling. Two particles meet head-on at 2 m/s each, elastically. The largest overlap
+// follows Hertz's delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) (tolerance 5%); scaled by 1e-4
+// it is 0.63 of a radius, above failure/maxOverlapFraction = 0.5, and the run stops naming the
+// overlap and the stiffness scaling. The control, scaled by 0.1, stays at 0.04 of a radius.
+struct Collision {
+    double largestOverlap = 0, hertz = 0;
+    std::optional<std::string> failure;
+};
+
+Collision headOn(double stiffnessScaling)
+{
+    auto s = plateSettings();
+    s.control.quasiStatic.particleStiffnessScaling = stiffnessScaling;
+    dem::ModelCoefficients elastic;   // Hertz's delta_max is for an elastic impact
+    elastic.set("restitution", 1.0);
+    s.contact = dem::makeContactModel(s.contactSelection, elastic);
+    s.control.timeStep.subCycles = 1;   // the health check after every DEM step sees the peak
+    const double r = 0.002, v = 2.0;
+    dem::ParticleData particles;
+    particles.addSphere({-r - 2e-4, 0.0, 0.012}, r, 0, kPmma, 1, {v, 0, 0});
+    particles.addSphere({r + 2e-4, 0.0, 0.012}, r, 0, kPmma, 1, {-v, 0, 0});
+    coupling::CoupledSolver solver(s, plate(4), particles);
+    Collision c;
+    const double m = solver.dem().particles().mass[0];
+    const double E = kPmma[0].youngsModulus * stiffnessScaling, nu = kPmma[0].poissonRatio;
+    const double eStar = E / (2 * (1 - nu * nu)), rStar = r / 2, mStar = m / 2, relative = 2 * v;
+    c.hertz = std::pow(15 * mStar * relative * relative / (16 * eStar * std::sqrt(rStar)), 0.4) / r;
+    const double duration = 4 * 2.868 * std::pow(mStar * mStar / (rStar * eStar * eStar * relative), 0.2) + 4e-4 / relative;
+    const int cycles = static_cast<int>(std::ceil(duration / solver.timeSteps().fem));
+    c.failure = runChecked(solver, cycles, [&] { c.largestOverlap = std::max(c.largestOverlap, solver.diagnostics().largestOverlapFraction); });
+    return c;
+}
+
+TEST(StabilityDetection, SoftParticlesOverlappingTooDeeplyAreDetected)
+{
+    const Collision control = headOn(0.1);
+    EXPECT_FALSE(control.failure) << *control.failure;
+    std::printf("stiffness x0.1: largest overlap %.4f r, Hertz %.4f r (%.2f%%)\n", control.largestOverlap, control.hertz,
+                100 * (control.largestOverlap / control.hertz - 1));
+    EXPECT_NEAR(control.largestOverlap / control.hertz, 1.0, 0.05);
+    const Collision soft = headOn(1e-4);
+    ASSERT_TRUE(soft.failure) << "overlap " << soft.largestOverlap << " r (Hertz " << soft.hertz << " r) was not stopped";
+    std::printf("stiffness x1e-4 (Hertz %.3f r): %s\n", soft.hertz, soft.failure->c_str());
+    EXPECT_GT(soft.hertz, 0.5);
+    EXPECT_NE(soft.failure->find("maxOverlapFraction"), std::string::npos) << *soft.failure;
+    EXPECT_NE(soft.failure->find("particleStiffnessScaling"), std::string::npos) << *soft.failure;
+}
+
+// (f) Hourglass control off. A point load on the middle node of the plate's top face: with the
+// one-point element and no hourglass control the zero-energy modes under the load grow without
+// resistance (measured: 0.99 of the strain energy at physical stabilisation after 8 ms), and the
+// run stops at the default failure/maxHourglassFraction = 0.9, naming the hourglass settings.
+// With physical control the same load runs clean (0.57: a point load on two elements through
+// the thickness is bending that the stabilisation carries).
+std::optional<std::string> pointLoad(double hourglassCoefficient)
+{
+    auto s = plateSettings();
+    s.membrane.hourglass.coefficient = hourglassCoefficient;
+    s.control.quasiStatic.membraneDamping = 200;
+    coupling::CoupledSolver solver(s, plate(), dem::ParticleData{});
+    const auto top = solver.mesh().nodesOf("zmax");
+    std::int32_t middle = top.front();
+    for (auto n : top)
+        if (solver.mesh().nodes[n].norm() < solver.mesh().nodes[middle].norm()) middle = n;
+    const std::int32_t node[] = {middle};
+    solver.fem().addPointLoad(node, {0, 0, -0.05}, [](double t) { return std::min(t / 2e-3, 1.0); });
+    return runChecked(solver, 400);
+}
+
+TEST(StabilityDetection, HourglassModesWithControlOffAreDetected)
+{
+    expectCleanControlAndNamedFailure(pointLoad(1.0), pointLoad(0.0), "hourglass control off", {"hourglass", "maxHourglassFraction"});
+}
+
+} // namespace

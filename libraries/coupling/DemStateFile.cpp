@@ -1,6 +1,7 @@
 #include "coupling/DemStateFile.hpp"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/Dictionary.hpp"
@@ -19,10 +20,12 @@ void ints(Writer& w, const std::vector<int>& v)
     w.count(v.size());
     for (int i : v) w.number(static_cast<double>(i));
 }
-std::vector<int> ints(Reader& r)
+constexpr long long intMax = std::numeric_limits<int>::max();
+
+std::vector<int> ints(Reader& r, const char* what)
 {
     std::vector<int> v(r.count());
-    for (int& i : v) i = static_cast<int>(r.number());
+    for (int& i : v) i = static_cast<int>(r.integer(what, 0, intMax));
     return v;
 }
 
@@ -82,44 +85,46 @@ dem::DemState readDemState(const std::filesystem::path& file)
     if (!in) throw core::InputError({file.string(), 0}, "", "cannot open the particles' restart state");
     std::stringstream buffer;
     buffer << in.rdbuf();
-    const std::string bytes = buffer.str();
-    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file.string(), 0}, "", "not a softgrain dem.state file of version 1");
-    Reader r(bytes.substr(sizeof magic - 1), file.string());
+    return parseDemState(buffer.str(), file.string());
+}
+
+dem::DemState parseDemState(const std::string& bytes, const std::string& file)
+{
+    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file, 0}, "", "not a softgrain dem.state file of version 1");
+    Reader r(bytes.substr(sizeof magic - 1), file);
     dem::DemState s;
     s.time = r.number();
     for (auto* a : arraysOf(s.particles)) *a = r.array();
-    s.particles.material = ints(r);
-    s.particles.chamber = ints(r);
+    s.particles.material = ints(r, "a material index");
+    s.particles.chamber = ints(r, "a chamber index");
     const std::size_t n = s.particles.x.size();
     for (const auto* a : arraysOf(s.particles))
-        if (a->size() != n) throw core::InputError({file.string(), 0}, "", "corrupt restart state: particle arrays of different lengths");
-    if (s.particles.material.size() != n || s.particles.chamber.size() != n)
-        throw core::InputError({file.string(), 0}, "", "corrupt restart state: particle arrays of different lengths");
-    s.pairSprings.resize(r.count());
+        if (a->size() != n) throw r.error("particle arrays of different lengths");
+    if (s.particles.material.size() != n || s.particles.chamber.size() != n) throw r.error("particle arrays of different lengths");
+    s.pairSprings.resize(r.count(5 * sizeof(double)));
     for (auto& p : s.pairSprings) {
-        p.first = static_cast<std::int32_t>(r.number());
-        p.second = static_cast<std::int32_t>(r.number());
+        p.first = static_cast<std::int32_t>(r.integer("a spring's first particle", 0, intMax));
+        p.second = static_cast<std::int32_t>(r.integer("a spring's second particle", 0, intMax));
         p.shear = vec3(r);
-        if (p.first < 0 || p.second < 0 || static_cast<std::size_t>(p.second) >= n || p.first >= p.second)
-            throw core::InputError({file.string(), 0}, "", "corrupt restart state: a spring between particles that do not exist");
+        if (static_cast<std::size_t>(p.second) >= n || p.first >= p.second) throw r.error("a spring between particles that do not exist");
     }
     s.planeShear.resize(r.count());
     for (auto& plane : s.planeShear) {
-        plane.resize(r.count());
+        plane.resize(r.count(3 * sizeof(double)));
         for (auto& v : plane) v = vec3(r);
     }
     s.planeTouching.resize(r.count());
-    for (auto& bits : s.planeTouching) bits = static_cast<std::uint32_t>(r.number());
+    for (auto& bits : s.planeTouching) bits = static_cast<std::uint32_t>(r.integer("a plane contact flag", 0, std::numeric_limits<std::uint32_t>::max()));
     s.wallContacts.resize(r.count());
     for (auto& wall : s.wallContacts) {
         wall.resize(r.count());
-        if (wall.size() != n) throw core::InputError({file.string(), 0}, "", "corrupt restart state: wall contacts for another particle count");
+        if (wall.size() != n) throw r.error("wall contacts for another particle count");
         for (auto& contacts : wall) {
-            contacts.resize(r.count());
+            contacts.resize(r.count(19 * sizeof(double)));
             for (auto& c : contacts) {
-                c.feature.kind = static_cast<dem::WallFeature::Kind>(static_cast<int>(r.number()));
-                c.feature.id = static_cast<int>(r.number());
-                c.triangle = static_cast<int>(r.number());
+                c.feature.kind = static_cast<dem::WallFeature::Kind>(r.integer("a wall feature's kind", 0, 2));
+                c.feature.id = static_cast<int>(r.integer("a wall feature", -1, intMax));
+                c.triangle = static_cast<int>(r.integer("a wall contact's triangle", -1, intMax));
                 for (double& weight : c.weight) weight = r.number();
                 c.point = vec3(r);
                 c.normal = vec3(r);

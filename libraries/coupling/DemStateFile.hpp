@@ -4,6 +4,7 @@
 // tangential spring, so that a restart continues bit for bit and no contact force jumps.
 // (<time>/particles holds the same particles as readable text, with physical masses.)
 #include <filesystem>
+#include <string>
 
 #include "dem/DemState.hpp"
 
@@ -12,5 +13,7 @@ namespace softgrain::coupling {
 void writeDemState(const std::filesystem::path& file, const dem::DemState& state);
 // Throws core::InputError for a missing, truncated or foreign file.
 dem::DemState readDemState(const std::filesystem::path& file);
+// The same from the file's bytes; `file` names it in the messages (the fuzzer feeds bytes).
+dem::DemState parseDemState(const std::string& bytes, const std::string& file);
 
 } // namespace softgrain::coupling

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/Dictionary.hpp"
@@ -27,7 +28,7 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
     w.raw(magic, sizeof magic - 1);
     w.number(s.time);
     w.number(s.previousStep);
-    w.count(static_cast<std::uint64_t>(s.stepCount));
+    w.word(static_cast<std::uint64_t>(s.stepCount));
     w.nodal(s.position);
     w.nodal(s.velocity);
     w.nodal(s.previousExternalForce);
@@ -60,24 +61,32 @@ fem::SolverState readFemState(const std::filesystem::path& file)
     if (!in) throw core::InputError({file.string(), 0}, "", "cannot open the membrane restart state");
     std::stringstream buffer;
     buffer << in.rdbuf();
-    std::string bytes = buffer.str();
-    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file.string(), 0}, "", "not a softgrain fem.state file of version 2 (written by another version?)");
-    Reader r(bytes.substr(sizeof magic - 1), file.string());
+    return parseFemState(buffer.str(), file.string());
+}
+
+fem::SolverState parseFemState(const std::string& bytes, const std::string& file)
+{
+    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file, 0}, "", "not a softgrain fem.state file of version 2 (written by another version?)");
+    Reader r(bytes.substr(sizeof magic - 1), file);
     fem::SolverState s;
     s.time = r.number();
     s.previousStep = r.number();
-    s.stepCount = static_cast<std::int64_t>(r.count());
+    // Not a length: a long run on a small mesh has more steps than its file has bytes.
+    const std::uint64_t steps = r.word();
+    if (steps > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) throw r.error("a negative step count");
+    s.stepCount = static_cast<std::int64_t>(steps);
     s.position = r.nodal();
     s.velocity = r.nodal();
     s.previousExternalForce = r.nodal();
     s.previousInternalForce = r.nodal();
     s.previousDampingForce = r.nodal();
+    if (s.velocity.size() != s.position.size()) throw r.error("velocities for another node count than the positions");
     s.adaptiveDamping = r.number();
-    s.elementRotation.resize(r.count());
+    s.elementRotation.resize(r.count(4 * sizeof(double)));
     for (auto& q : s.elementRotation) r.matrix(q.coeffs());
     s.eigenstrainSensitivity = r.array();
     s.previousEigenstrain = r.array();
-    s.rigidBodies.resize(r.count());
+    s.rigidBodies.resize(r.count(24 * sizeof(double)));
     for (auto& b : s.rigidBodies) {
         r.matrix(b.centre);
         r.matrix(b.rotation);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/Dictionary.hpp"
@@ -19,7 +20,7 @@ constexpr const char* membraneColumns = "x y z[m] vx vy vz[m/s]";
 // Reads the header (comment lines, then the count) and then exactly `count` rows of numbers.
 class TableReader {
 public:
-    TableReader(const std::filesystem::path& file, const std::string& kind) : name_(file.string()), in_(file)
+    TableReader(std::istream& in, std::string name, const std::string& kind) : name_(std::move(name)), in_(in)
     {
         if (!in_) throw InputError({name_, 0}, "", "cannot open the " + kind + " file");
         std::string line;
@@ -67,7 +68,7 @@ public:
 
 private:
     std::string name_;
-    std::ifstream in_;
+    std::istream& in_;
     int line_ = 0;
     std::size_t count_ = 0;
     std::vector<double> values_;
@@ -98,14 +99,29 @@ void writeParticles(const std::filesystem::path& file, const dem::ParticleData& 
 
 dem::ParticleData readParticles(const std::filesystem::path& file, std::size_t materialCount)
 {
-    TableReader reader(file, "particles");
+    std::ifstream in(file);
+    return readParticles(in, file.string(), materialCount);
+}
+
+dem::ParticleData readParticles(std::istream& in, const std::string& name, std::size_t materialCount)
+{
+    TableReader reader(in, name, "particles");
+    // Both indices are stored as int: larger values are refused, not converted (which would be
+    // undefined behaviour).
+    const double materials = static_cast<double>(std::min<std::size_t>(materialCount, std::numeric_limits<int>::max()));
+    const double chambers = std::numeric_limits<int>::max();
     dem::ParticleData p;
-    p.reserve(std::min<std::size_t>(reader.count(), 1u << 22));
+    // The count is not trusted for memory (a corrupt one would reserve gigabytes): a little
+    // ahead, then the arrays grow with the rows actually there.
+    p.reserve(std::min<std::size_t>(reader.count(), 1u << 12));
     for (std::size_t i = 0; i < reader.count(); ++i) {
         const auto& r = reader.row(13);
-        if (r[0] != std::floor(r[0]) || r[0] < 0) throw reader.error("the chamber must be a non-negative integer");
-        if (r[1] != std::floor(r[1]) || r[1] < 0 || r[1] >= static_cast<double>(materialCount))
-            throw reader.error("the material index must be an integer from 0 to " + std::to_string(materialCount - 1));
+        if (r[0] != std::floor(r[0]) || r[0] < 0 || r[0] > chambers)
+            throw reader.error("the chamber must be an integer from 0 to " + std::to_string(std::numeric_limits<int>::max()));
+        if (r[1] != std::floor(r[1]) || r[1] < 0 || r[1] >= materials) {
+            if (materials == 0) throw reader.error("a particle, but the case defines no particle material");
+            throw reader.error("the material index must be an integer from 0 to " + std::to_string(static_cast<long long>(materials) - 1));
+        }
         if (!(r[2] > 0) || !(r[3] > 0)) throw reader.error("radius and mass must be positive");
         p.x.push_back(r[4]); p.y.push_back(r[5]); p.z.push_back(r[6]);
         p.vx.push_back(r[7]); p.vy.push_back(r[8]); p.vz.push_back(r[9]);
@@ -137,7 +153,13 @@ void writeMembrane(const std::filesystem::path& file, const MembraneState& s)
 
 MembraneState readMembrane(const std::filesystem::path& file, std::size_t expectedNodes)
 {
-    TableReader reader(file, "membrane");
+    std::ifstream in(file);
+    return readMembrane(in, file.string(), expectedNodes);
+}
+
+MembraneState readMembrane(std::istream& in, const std::string& name, std::size_t expectedNodes)
+{
+    TableReader reader(in, name, "membrane");
     if (reader.count() != expectedNodes)
         throw reader.error("has " + std::to_string(reader.count()) + " nodes but constant/membrane.msh has " + std::to_string(expectedNodes) + ": written for another mesh?");
     MembraneState s;

@@ -74,6 +74,8 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
         const Eigen::Vector3d centre(0.5 * (low.x() + high.x()), 0.5 * (low.y() + high.y()), low.z() - 0.5 * t);
         endBoard_ = fem_->tieRigidBody(tipNodes, fem::RigidBodyProperties::box(settings_.endBoard.density, size, centre));
     }
+    const Eigen::Vector3d g(settings_.control.gravity.x, settings_.control.gravity.y, settings_.control.gravity.z);
+    if (g.squaredNorm() > 0) fem_->addGravity(g, settings_.membrane.density);
 
     // The particles, with density and stiffness scaling, and the membrane as their wall.
     for (std::size_t i = 0; i < particles.size(); ++i) {
@@ -84,7 +86,9 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     const int membraneMaterial = static_cast<int>(materials.size()) - 1;
     dem::DemSettings demSettings;
     demSettings.skin = 0.2 * smallestRadius(particles);
+    // Weight from the physical masses: density scaling adds inertia, not weight.
     demSettings.gravity = settings_.control.gravity;
+    for (double* c : {&demSettings.gravity.x, &demSettings.gravity.y, &demSettings.gravity.z}) *c /= q.particleDensityScaling;
     demSettings.accumulation = settings_.control.deterministic ? dem::ForceAccumulation::deterministic : dem::ForceAccumulation::direct;
     dem_ = std::make_unique<dem::DemSimulation>(std::move(particles), materials, settings_.contact, demSettings);
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);

@@ -179,6 +179,27 @@ void ExplicitSolver::addPointLoad(std::span<const std::int32_t> nodes, const Eig
     loads_.push_back(std::move(load));
 }
 
+void ExplicitSolver::addGravity(const Eigen::Vector3d& g, double physicalDensity)
+{
+    if (!(physicalDensity > 0)) throw std::invalid_argument("addGravity: the physical density must be positive");
+    std::vector<double> weightMass(mesh_.nodes.size(), 0.0);
+    for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
+        const Eigen::Matrix<double, 1, 8> m = lumpedMasses(gatherNodes(mesh_.nodes, mesh_.hexes[e]), physicalDensity);
+        for (int a = 0; a < 8; ++a) weightMass[mesh_.hexes[e][a]] += m(a);
+    }
+    // A rigid body's weight acts at its centre; shared equally by its tied nodes it has the same
+    // resultant, and the same moment while the board's face stays symmetric about its centre.
+    for (const auto& body : bodies_)
+        for (auto n : body.nodes) weightMass[n] += body.properties.mass / static_cast<double>(body.nodes.size());
+    NodalLoad load;
+    for (std::size_t n = 0; n < weightMass.size(); ++n) {
+        if (weightMass[n] == 0.0) continue;
+        load.nodes.push_back(static_cast<std::int32_t>(n));
+        load.forces.push_back(weightMass[n] * g);
+    }
+    loads_.push_back(std::move(load));
+}
+
 void ExplicitSolver::addSurfaceTraction(const std::string& faceGroup, const Eigen::Vector3d& traction, TimeFunction factor)
 {
     const auto it = mesh_.faceGroups.find(faceGroup);

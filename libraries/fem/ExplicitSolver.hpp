@@ -87,6 +87,10 @@ public:
     std::size_t tieRigidBody(std::span<const std::int32_t> nodes, const RigidBodyProperties& body);
     // Dead force on each node of a set, times factor(t) (1 if empty).
     void addPointLoad(std::span<const std::int32_t> nodes, const Eigen::Vector3d& forcePerNode, TimeFunction factor = {});
+    // Weight of the membrane and of the rigid bodies tied so far (tie them first): a dead load of
+    // the lumped mass of `physicalDensity` times g on every node. The physical density, not the
+    // mass-scaled one: mass scaling buys a larger step by adding inertia, never weight.
+    void addGravity(const Eigen::Vector3d& g, double physicalDensity);
     // Dead traction (force per reference area) on a face group, times factor(t).
     void addSurfaceTraction(const std::string& faceGroup, const Eigen::Vector3d& traction, TimeFunction factor = {});
     // Follower pressure p(t) on a face group, acting on the current area against the face normal

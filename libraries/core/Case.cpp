@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <unistd.h>
 
+#include "core/AtomicFile.hpp"
 #include "core/InputError.hpp"
 
 namespace softgrain::core {
@@ -117,6 +118,9 @@ void Case::writeTime(const std::string& name, const std::function<void(const std
     fs::create_directories(temporary);
     try {
         write(temporary);
+        // Every file's data on the disk before the directory gets its name, whoever wrote the
+        // files (a file written atomically is synced already; a second fsync of it costs little).
+        syncTree(temporary);
     } catch (...) {
         std::error_code ignored;
         fs::remove_all(temporary, ignored);
@@ -125,10 +129,25 @@ void Case::writeTime(const std::string& name, const std::function<void(const std
     if (fs::exists(target)) {
         fs::rename(target, previous);
         fs::rename(temporary, target);
+        syncDirectory(root_);
         fs::remove_all(previous);
     } else {
         fs::rename(temporary, target);
+        syncDirectory(root_);
     }
+}
+
+void Case::removeTime(const std::string& name) const
+{
+    namespace fs = std::filesystem;
+    recoverInterruptedWrites(root_);
+    // Out of sight first, under the name of a half-written copy: if the removal is interrupted,
+    // what is left is not a time directory, and the next writeTime clears it away.
+    const fs::path hidden = root_ / std::string(1, '.').append(name).append(".writing-").append(std::to_string(::getpid()));
+    fs::remove_all(hidden);
+    fs::rename(root_ / name, hidden);
+    syncDirectory(root_);
+    fs::remove_all(hidden);
 }
 
 } // namespace softgrain::core

@@ -37,7 +37,12 @@ public:
     // Writes a time directory atomically: `write` fills a hidden temporary directory, which is
     // then renamed into place. A previous directory of the same name is replaced only after the
     // new one is complete.
+    // Every file is flushed to the disk before the rename and the case directory after it, so
+    // that a power loss cannot leave a time directory of empty files (core/AtomicFile.hpp).
     void writeTime(const std::string& name, const std::function<void(const std::filesystem::path&)>& write) const;
+    // Removes a time directory: renamed out of sight first, so that an interrupted removal
+    // never leaves a partial time directory visible.
+    void removeTime(const std::string& name) const;
 
 private:
     std::filesystem::path root_;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/Suggest.hpp"
 
@@ -487,21 +486,6 @@ void Dictionary::writeFile(const std::filesystem::path& file, std::string_view o
     writeFileAtomically(file, text);
 }
 
-void writeFileAtomically(const std::filesystem::path& file, std::string_view text)
-{
-    const std::filesystem::path temporary = file.string() + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError({file.string(), 0}, "", "cannot write (is the directory there and writable?)");
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        out.flush();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw InputError({file.string(), 0}, "", "write failed (disk full?); the previous file is kept");
-        }
-    }
-    std::filesystem::rename(temporary, file);
-}
+// writeFileAtomically: core/AtomicFile.cpp.
 
 } // namespace softgrain::core

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "core/AtomicFile.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -65,7 +67,9 @@ template <class Writer, class Data> void writeAtomically(const std::filesystem::
         std::filesystem::remove(temporary, ignored);
         throw std::runtime_error("cannot write " + file.string() + " (disk full or not writable?)");
     }
+    core::syncFile(temporary);   // data on the disk before the name (core/AtomicFile.hpp)
     std::filesystem::rename(temporary, file);
+    core::syncDirectory(file.parent_path());
 }
 
 } // namespace
@@ -128,7 +132,9 @@ void writePvd(const std::filesystem::path& file, std::span<const SeriesEntry> en
         out << text;
         if (!out.flush()) throw std::runtime_error("cannot write " + file.string());
     }
+    core::syncFile(temporary);
     std::filesystem::rename(temporary, file);
+    core::syncDirectory(file.parent_path());
 }
 
 } // namespace softgrain::io

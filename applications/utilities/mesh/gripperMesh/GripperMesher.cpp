@@ -6,6 +6,8 @@
 #include <gmsh.h>
 #include <omp.h>
 
+#include "core/AtomicFile.hpp"
+
 namespace softgrain::gripperMesh {
 namespace {
 
@@ -150,7 +152,9 @@ void writeGripperMesh(const mesh::GripperGeometry& g, const std::filesystem::pat
     temporaryName.append(mshFile.stem().string()).append(".tmp-").append(std::to_string(::getpid())).append(".msh");
     const auto temporary = mshFile.parent_path() / temporaryName;
     gmsh::write(temporary.string());
+    core::syncFile(temporary);   // data on the disk before the name (core/AtomicFile.hpp)
     std::filesystem::rename(temporary, mshFile);
+    core::syncDirectory(mshFile.parent_path());
 }
 
 } // namespace softgrain::gripperMesh

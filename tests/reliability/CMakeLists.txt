@@ -1,8 +1,8 @@
 # Reliability (issue 8): a catalogue of bad inputs, one ctest each, every one running a real
 # application on a small broken case (reliability.py holds the table; `reliability.py list` gives
 # the ids), and fault tests of the solver (faults.py: SIGTERM mid-run and restart, the case lock,
-# a full disk). A case marked disabled in the table is a known defect in code this suite does not
-# own; it is registered as reliability.DISABLED_<id> with the DISABLED property, so that ctest lists
+# a full disk, a run over existing results). A case marked disabled in the table is a known
+# defect in code this suite does not own; it is registered as reliability.DISABLED_<id> with the DISABLED property, so that ctest lists
 # it as not run, and its reason is in the table and in docs/errors.md.
 set(reliability_apps gripperMesh packParticles demFemSolver tipDisplacement chamberVolume caseToVTK benderTheory plotCase)
 set(reliability_app_args)
@@ -54,7 +54,7 @@ add_custom_target(reliabilityErrorsDoc
   COMMENT "Running every reliability case; the table is in ${CMAKE_CURRENT_BINARY_DIR}/errors-table.md")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults.py)
-  foreach(fault sigtermRestart sigkillRestart secondSolverRefused fullDisk)
+  foreach(fault sigtermRestart sigkillRestart secondSolverRefused fullDisk existingResults)
     add_test(NAME reliability.fault.${fault}
              COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults.py ${reliability_app_args} ${fault} ${CMAKE_CURRENT_BINARY_DIR}/faults)
     set_tests_properties(reliability.fault.${fault} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
@@ -63,8 +63,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults.py)
 endif()
 
 # Under the sanitizers a report must not pass for an input error (ASan's default exit status is
-# 1): give it its own status, and leave libgmsh's own leaks out.
+# 1): give it its own status, and leave libgmsh's own leaks out. Appended to the options the
+# caller set (.ci/sanitizers sends every report to a folder it checks), not replacing them.
 if(SOFTGRAIN_SANITIZE)
-  set_tests_properties(reliability.setup ${reliability_tests} PROPERTIES ENVIRONMENT
-    "ASAN_OPTIONS=exitcode=86;UBSAN_OPTIONS=print_stacktrace=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  set_tests_properties(reliability.setup ${reliability_tests} PROPERTIES ENVIRONMENT_MODIFICATION
+    "ASAN_OPTIONS=string_append::exitcode=86;UBSAN_OPTIONS=string_append::print_stacktrace=1;LSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()

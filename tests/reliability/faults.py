@@ -5,6 +5,7 @@
   faults.py --app NAME=PATH ... sigkillRestart      WORK
   faults.py --app NAME=PATH ... secondSolverRefused WORK
   faults.py --app NAME=PATH ... fullDisk            WORK   (skips, exit 77, without a tmpfs)
+  faults.py --app NAME=PATH ... existingResults     WORK
 
 sigtermRestart: SIGTERM while the solver is in its time loop makes it write the current state
     as a complete time directory and exit 0; `demFemSolver -latestTime` then starts from that
@@ -16,6 +17,9 @@ secondSolverRefused: while one solver holds the case lock, a second one on the s
 fullDisk: the case on a small tmpfs that is full but for less room than one time directory: the
     solver stops with a non-zero exit and a message saying the disk may be full, the last good
     time directory is untouched (same bytes), and no half-written directory is left visible.
+existingResults: a second run from the start time over a case that has later time directories
+    exits 1 naming them and the options and changes nothing; -latestTime continues from the
+    latest one; -overwrite removes them (also those the new run does not write again) and runs.
 
 Every wait below is for an event (a line of output, a process exit) with a generous limit as a
 guard against a hang; nothing asserts on how long anything took.
@@ -187,7 +191,9 @@ def sigkill_restart(apps: dict, work: Path) -> None:
     make_case(apps, case, "1", "0.0002")   # a time directory every few FEM steps
     for attempt in range(4):
         solver = start_solver(apps, case, "-latestTime") if attempt else start_solver(apps, case)
-        wait_for_line(solver, r"^(t = |Wrote time directory)")
+        # The first kill after a first write at least (a slow build, ASan's, may print progress
+        # long before it): what follows needs a time directory besides 0.
+        wait_for_line(solver, r"^Wrote time directory" if attempt == 0 else r"^(t = |Wrote time directory)")
         time.sleep(chooser.uniform(0.0, 0.05))   # where the kill lands; nothing is asserted on time
         solver.kill()
         solver.communicate(timeout=GUARD)
@@ -277,6 +283,48 @@ def full_disk(apps: dict, work: Path) -> None:
         subprocess.run(["umount", str(mount_point)], capture_output=True)
 
 
+def existing_results(apps: dict, work: Path) -> None:
+    case = work / "existingResults"
+    make_case(apps, case, "0.0006", "0.0002")
+    first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    check(first.returncode == 0, f"the first run succeeds (exit {first.returncode}): {first.stderr[-1500:]}")
+    written = time_directories(case)
+    check(written == ["0", "0.0002", "0.0004", "0.0006"], f"the first run wrote its time directories ({written})")
+    before = {name: digest(case / name) for name in written}
+
+    # Again from 0, as OpenFOAM would silently do: refused, nothing touched.
+    again = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    print(again.stderr)
+    check(again.returncode == 1, f"a run over existing results: exit status 1 (got {again.returncode})")
+    check("3 time directories later than 0 (0.0002, 0.0004, 0.0006)" in again.stderr, "the message names the later time directories")
+    for option in ("-overwrite", "-latestTime", "move them away"):
+        check(option in again.stderr, f"the message names the way out '{option}'")
+    check(str(case.resolve()) in again.stderr, "the message names the case")
+    check({name: digest(case / name) for name in time_directories(case)} == before, "the refused run changed no time directory")
+    check(not (case / ".softgrain.lock").exists(), "the refused run released the case lock")
+
+    # A restart is not a run over existing results.
+    rel.set_value(rel.CONTROL, "endTime", "0.0008")(case)
+    restart = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    print(restart.stdout[-800:], restart.stderr)
+    check(restart.returncode == 0, f"-latestTime over existing results: exit status 0 (got {restart.returncode})")
+    check(time_directories(case)[-1] == "0.0008", "-latestTime continued to 0.0008")
+    check({name: digest(case / name) for name in written} == before, "-latestTime left the earlier time directories as they were")
+
+    # -overwrite on another write grid: every later directory goes, the new ones come.
+    rel.set_value(rel.CONTROL, "endTime", "0.0003")(case)
+    rel.set_value(rel.CONTROL, "writeInterval", "0.0003")(case)
+    overwrite = subprocess.run([apps["demFemSolver"], "-case", str(case), "-overwrite"], capture_output=True, text=True, timeout=GUARD)
+    print(overwrite.stdout[-800:], overwrite.stderr)
+    check(overwrite.returncode == 0, f"-overwrite: exit status 0 (got {overwrite.returncode})")
+    check("Removed the 4 time directories later than 0 (0.0002, 0.0004, 0.0006, 0.0008) (-overwrite)" in overwrite.stdout,
+          "-overwrite says which time directories it removed")
+    check(time_directories(case) == ["0", "0.0003"], f"-overwrite: only the new run's time directories are left ({time_directories(case)})")
+    check_complete(case, "0.0003", 16)
+    leftovers = [p.name for p in case.iterdir() if ".writing-" in p.name or ".previous-" in p.name]
+    check(not leftovers, f"-overwrite: nothing of the removed directories is left ({leftovers})")
+
+
 def main(argv: list[str]) -> int:
     apps = {}
     while len(argv) >= 2 and argv[0] == "--app":
@@ -289,7 +337,7 @@ def main(argv: list[str]) -> int:
     work = Path(argv[1])
     work.mkdir(parents=True, exist_ok=True)
     {"sigtermRestart": sigterm_restart, "sigkillRestart": sigkill_restart, "secondSolverRefused": second_solver_refused,
-     "fullDisk": full_disk}[argv[0]](apps, work)
+     "fullDisk": full_disk, "existingResults": existing_results}[argv[0]](apps, work)
     print("OK")
     return 0
 

@@ -347,6 +347,9 @@ CASES = [
          [set_value(CONTROL, "startTime", "0.5")], expect=["no time directory '0.5'", "available: 0"]),
     Case("demFemSolver.latestTimeWithoutTimes", "demFemSolver", "-latestTime in a case with no time directory",
          [remove("0")], args=["-latestTime"], keyword="startFrom", expect=["no time directory to start from"]),
+    Case("demFemSolver.overExistingResults", "demFemSolver", "a second run from 0 over a case with a later time directory 0.001",
+         [lambda c: shutil.copytree(c / "0", c / "0.001")], keyword="-overwrite",
+         expect=["would overwrite the 1 time directory later than 0 (0.001)", "Give -overwrite", "-latestTime", "move them away"]),
     Case("demFemSolver.unstableFixedStep", "demFemSolver",
          "timeStep { mode fixed; demTimeStep 1e-4; } (above the membrane's stable step)",
          [replace_block(CONTROL, "timeStep", "timeStep { mode fixed; demTimeStep 1e-4; }")],
@@ -537,13 +540,14 @@ The whole catalogue and the fault tests also pass in a `-DSOFTGRAIN_SANITIZE=ON`
 | `reliability.fault.sigtermRestart` | SIGTERM to `demFemSolver` in its time loop, then `demFemSolver -latestTime` | exit 0 and "Stopped by signal 15 at t = ... s; wrote time directory T"; T holds particles, membrane, fem.state and solverState, each complete (header, row counts); no hidden half-written directory; the lock is released; the restart says "Starting from time T", restores T/fem.state and writes a later, complete time directory |
 | `reliability.fault.sigkillRestart` | SIGKILL at four moments (a seeded random delay after a progress or "Wrote" line) of a run writing every 0.2 ms; then leftovers of a kill inside a write planted (`.<t>.writing-<pid>`, and `<t>` moved to `.<t>.previous-<pid>`), and `-latestTime` | every visible time directory is complete after each kill; the restart takes over the stale lock, starts from the newest time, removes the partial copy, puts `<t>` back, and leaves no leftover |
 | `reliability.fault.secondSolverRefused` | a second `demFemSolver` on a case whose solver is running; then a lock left by a dead process | exit 1 and "the case is in use by demFemSolver (process PID)" naming `.softgrain.lock`; the first run goes on and stops cleanly; the lock is removed at its end; a stale lock is taken over |
-| `reliability.fault.fullDisk` | the case on a 32 MB tmpfs filled up to 64 KB of room, less than one time directory (skipped, exit 77, where tmpfs cannot be mounted) | a non-zero exit (3), "write failed (disk full?); the previous file is kept" and "The last good time directory is 0.001."; 0.001 is byte for byte unchanged; no later, hidden or temporary file is left; the lock is released |
+| `reliability.fault.fullDisk` | the case on a 32 MB tmpfs filled up to 64 KB of room, less than one time directory (skipped, exit 77, where tmpfs cannot be mounted) | a non-zero exit (3), "write failed (No space left on device; disk full?); the previous file is kept" and "The last good time directory is 0.001."; 0.001 is byte for byte unchanged; no later, hidden or temporary file is left; the lock is released |
+| `reliability.fault.existingResults` | a run to 0.0006 s writing every 0.2 ms, then `demFemSolver` again from 0, then `-latestTime`, then `-overwrite` on another write grid | the second run exits 1 naming the case, "3 time directories later than 0 (0.0002, 0.0004, 0.0006)" and the ways out (-overwrite, -latestTime, moving them away), and changes no byte; -latestTime continues to 0.0008 leaving the earlier ones as they were; -overwrite says which four it removed, and only 0 and the new run's 0.0003 (complete) are left, with no hidden leftover |
 
 Message on a full disk:
 
 ```
 --> demFemSolver: SIMULATION FAILED at t = 0.002 s (cycle 86)
-    <case>/.0.002.writing-PID/<file>: write failed (disk full?); the previous file is kept
+    <case>/.0.002.writing-PID/<file>: write failed (No space left on device; disk full?); the previous file is kept
     The last good time directory is 0.001.
 ```
 """

@@ -6,12 +6,14 @@
 //     actuationProperties} and system/controlDict, and actuates the finger: shrinkage (membrane
 //     eigenstrain), expansion (growing particles), pneumatic or vacuum (chamber pressure). Writes
 //     a complete time directory every writeInterval; restarts from the latest one with
-//     `startFrom latestTime;` or -latestTime. Stops with a clear message, keeping the last good
+//     `startFrom latestTime;` or -latestTime. A run from a start time that has later time
+//     directories after it would overwrite them: refused, unless -overwrite (which removes them
+//     once every input has been read). Stops with a clear message, keeping the last good
 //     time directory, on NaN, energy growth, an inverted element, excessive overlap or particles
 //     escaping the membrane. SIGINT/SIGTERM write the current state and stop cleanly.
 //
 // Usage
-//     demFemSolver [-case DIR] [-latestTime]
+//     demFemSolver [-case DIR] [-latestTime] [-overwrite]
 #include <atomic>
 #include <memory>
 #include <chrono>
@@ -94,7 +96,9 @@ std::string duration(double seconds)
 int main(int argc, char* argv[])
 {
     const core::AppInfo info{"demFemSolver", "Coupled DEM-FEM solver: actuates a particle-filled membrane finger.",
-                             {{"latestTime", "", "start from the latest time directory (overrides controlDict startFrom)"}}, false};
+                             {{"latestTime", "", "start from the latest time directory (overrides controlDict startFrom)"},
+                              {"overwrite", "", "remove the time directories later than the start time and run again from it"}},
+                             false};
     return core::runApplication(argc, argv, info, [](const core::ArgList& args) {
         const core::Case theCase(args.casePath());
         const core::CaseLock lock(theCase.root(), "demFemSolver");
@@ -120,6 +124,24 @@ int main(int argc, char* argv[])
                 throw control.error(control.found("startTime") ? "startTime" : "startFrom",
                                     "no time directory '" + wanted + "'; available: " + (available.empty() ? "none (run packParticles first)" : available));
             }
+        }
+        // Nothing is overwritten silently: results after the start time stay unless asked for.
+        std::vector<core::TimeDirectory> later;
+        for (const auto& t : theCase.times())
+            if (t.value > start.value) later.push_back(t);
+        std::string laterNames = std::to_string(later.size()) + (later.size() == 1 ? " time directory" : " time directories") + " later than "
+                                 + start.name + " (";
+        for (std::size_t i = 0; i < later.size(); ++i) {
+            if (i == 5 && later.size() > 6) { laterNames += ", ... " + later.back().name; break; }
+            laterNames += (i ? ", " : "") + later[i].name;
+        }
+        laterNames += ")";
+        if (!later.empty() && !args.found("overwrite")) {
+            std::error_code error;
+            throw core::InputError({std::filesystem::absolute(theCase.root(), error).lexically_normal().string(), 0}, "-overwrite",
+                                   "a run from the start time " + start.name + " would overwrite the " + laterNames
+                                       + ". Give -overwrite to remove them and run again, -latestTime (or startFrom latestTime) to continue from "
+                                       + later.back().name + ", or move them away");
         }
         const auto mshFile = theCase.constant("membrane.msh");
         const auto mesh = mesh::readMsh(mshFile);
@@ -185,6 +207,11 @@ int main(int argc, char* argv[])
         const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps
         std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n\n", endTime, totalCycles,
                     totalCycles * steps.subCycles);
+
+        // -overwrite: the later results go only now, when every input has been read and checked.
+        for (const auto& t : later) theCase.removeTime(t.name);
+        if (!later.empty())
+            std::printf("Removed the %s (-overwrite)\n\n", laterNames.c_str());
 
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);

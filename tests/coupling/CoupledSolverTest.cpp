@@ -158,6 +158,63 @@ TEST(CoupledSolver, StiffPlateReboundsLikeARigidWall)
     EXPECT_NEAR(rebound, 1.0, 0.02);
 }
 
+// A heavy sphere resting near the free end of a soft cantilever plate, gravity on: it sinks in
+// as the plate's stiffness says. Reference: Euler-Bernoulli deflection at the sphere, x = a, of a
+// cantilever under its own weight q and the sphere's weight P there,
+//   w(a) = q a^2 (6 L^2 - 4 L a + a^2) / (24 E I) + P a^3 / (3 E I),
+// plus the Hertz overlap (3 P / (4 E* sqrt(r)))^(2/3) of the contact itself (0.3 % of the sink).
+// L/h = 20: shear adds ~0.3 %. Tolerance 2 %, as the FEM's own Euler-Bernoulli test (issue 4).
+TEST(CoupledSolver, SoftPlateSinksAsItsBendingStiffnessSays)
+{
+    const double L = 0.05, h = 0.0025, b = 0.01, E = 1e7, nu = 0.3, rho = 950, g = 9.81;
+    const auto plate = mesh::boxMesh({0.0, -0.5 * b, 0.0}, {L, b, h}, {40, 1, 2});   // origin and size
+    auto s = baseSettings(0.5, 0.5, -1e-9, 1.0);
+    s.membrane.materialModel = "stVenantKirchhoff";
+    s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(E, nu);
+    s.membrane.density = rho;
+    s.membrane.contactYoungsModulus = E;
+    s.membrane.contactPoissonRatio = nu;
+    s.particleMaterials = {{"tungsten", 19300, 2.91e9, 0.38}};
+    // The bent plate slopes by ~0.05 rad under the sphere: rolling resistance keeps it in place
+    // (friction alone stops sliding, not rolling).
+    s.contactSelection = {"hertz", "restitution", "mindlin", "constantTorque"};
+    dem::ModelCoefficients c;
+    c.set("restitution", 0.5);
+    c.set("friction", 0.5);
+    c.set("rollingFriction", 0.3);
+    s.contact = dem::makeContactModel(s.contactSelection, c);
+    s.boundary = {"xmin", "", {"zmax"}};
+    s.control.gravity = {0, 0, -g};
+    // About critical damping of the loaded plate's first mode (omega ~ 70 rad/s).
+    s.control.quasiStatic.membraneDamping = 140;
+    s.control.quasiStatic.particleDamping = 140;
+    const double r = 0.002, a = 0.045;
+    dem::ParticleData particles;
+    particles.addSphere({a, 0.0, h + r + 1e-7}, r, 0, dem::MaterialTable{{"tungsten", 19300, 2.91e9, 0.38}}, 1);
+    coupling::CoupledSolver solver(s, plate, particles);
+    const double P = solver.dem().particles().mass[0] * g;
+
+    double previous = 0, change = 1;
+    for (int block = 0; block < 60 && change > 1e-5; ++block) {   // until the sink settles to 1e-5 of itself
+        for (int cycle = 0; cycle < 500; ++cycle) solver.advanceCycle();
+        const double sink = h + r - solver.dem().particles().z[0];
+        change = std::abs(sink - previous) / std::abs(sink);
+        previous = sink;
+    }
+    ASSERT_LT(change, 1e-5) << "the plate did not settle";
+    const double I = b * h * h * h / 12, q = rho * g * b * h;
+    const double eStar = 1.0 / ((1 - 0.38 * 0.38) / 2.91e9 + (1 - nu * nu) / E);
+    const double hertz = std::pow(3 * P / (4 * eStar * std::sqrt(r)), 2.0 / 3.0);
+    const double selfWeight = q * a * a * (6 * L * L - 4 * L * a + a * a) / (24 * E * I);
+    const double sphere = P * a * a * a / (3 * E * I);
+    const double theory = selfWeight + sphere + hertz;
+    std::printf("sink %.5e m at t = %.3f s; Euler-Bernoulli %.5e m (own weight %.3e, sphere %.3e, Hertz %.2e): %+.2f%%\n", previous, solver.time(),
+                theory, selfWeight, sphere, hertz, 100 * (previous / theory - 1));
+    EXPECT_NEAR(previous / theory, 1.0, 0.02);
+    // The sphere's weight matters: without it the plate would sink by its own weight only.
+    EXPECT_GT(sphere, selfWeight);
+}
+
 // No tunnelling: particles shot at a soft (Ecoflex) membrane plate at up to 5 m/s, far above the
 // speeds of a quasi-static actuation (the solver logs the largest particle speed, v_max), are all
 // turned back; none ends on the far side of the plate's top surface. Counted, tolerance zero.

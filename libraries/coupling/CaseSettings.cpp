@@ -59,7 +59,7 @@ ControlSettings readControl(const Dictionary& d)
     if (d.found("failure")) {
         const Dictionary& f = d.subDict("failure");
         c.limits.maxOverlapFraction = f.found("maxOverlapFraction") ? f.getInRange("maxOverlapFraction", 0, 1, true) : c.limits.maxOverlapFraction;
-        c.limits.energyGrowthFactor = f.getPositiveOrDefault("energyGrowthFactor", c.limits.energyGrowthFactor);
+        c.limits.minTimeStepFraction = f.found("minTimeStepFraction") ? f.getInRange("minTimeStepFraction", 0, 1, true) : c.limits.minTimeStepFraction;
         c.limits.maxHourglassFraction = f.found("maxHourglassFraction") ? f.getInRange("maxHourglassFraction", 0, 1, true) : c.limits.maxHourglassFraction;
         c.limits.maxKineticToInternal = f.getOrDefault<double>("maxKineticToInternal", c.limits.maxKineticToInternal);
         if (c.limits.maxKineticToInternal < 0) throw f.error("maxKineticToInternal", "expected a ratio >= 0 (0: not checked)");

@@ -51,7 +51,11 @@ struct QuasiStaticSettings {
 
 struct FailureLimits {
     double maxOverlapFraction = 0.5;   // largest overlap / radius before the run stops
-    double energyGrowthFactor = 100;   // total energy above this times the work put in
+    // The membrane's stable step falling below this fraction of its value at the start: an element
+    // is collapsing (e.g. St Venant-Kirchhoff beyond its compression limit) and the run would
+    // crawl on at ever smaller steps. (Energy growth of the membrane is caught by its own energy
+    // balance check, fem InstabilityError.)
+    double minTimeStepFraction = 1e-3;
     // Hourglass modes of the one-point membrane element holding more than this fraction of its
     // strain energy, measured at physical stabilisation (fem physicalHourglassEnergy): the
     // zero-energy modes have grown (control off or too weak). 1 switches the check off. With

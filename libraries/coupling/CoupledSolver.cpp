@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 #include "dem/TimeStep.hpp"
 #include "fem/Eigenstrain.hpp"
@@ -189,6 +190,14 @@ bool CoupledSolver::updateTimeSteps()
         throw SimulationFailure("the membrane's stable time step is " + std::to_string(stable) + " s at t = " + std::to_string(time())
                                 + " s: an element has collapsed or inverted. The load is too large for the membrane (actuation pressure or strain), "
                                   "or the run is not quasi-static (a longer actuationTime, more membraneDamping)");
+    if (stable < settings_.control.limits.minTimeStepFraction * steps_.femCritical) {
+        std::ostringstream msg;
+        msg << "the membrane's stable time step collapsed to " << stable << " s at t = " << time() << " s, " << stable / steps_.femCritical
+            << " of its " << steps_.femCritical << " s at the start (failure/minTimeStepFraction " << settings_.control.limits.minTimeStepFraction
+            << "): an element is collapsing. Likely causes: a St Venant-Kirchhoff membrane compressed beyond its limit (use neoHookean), "
+               "an actuation strain or pressure too large for the membrane, or a run that is not quasi-static";
+        throw SimulationFailure(msg.str());
+    }
     if (steps_.fem <= stable) return false;
     // A margin, so that the step is not cut again at every check while the mesh keeps shrinking.
     steps_.fem = 0.9 * stable;

@@ -523,9 +523,10 @@ Each case copies a small case (the dualChamber tutorial's dictionaries, elementS
 L 0.048, 16 particles in `0/particles`), breaks one thing and runs the application from the case
 directory (so paths start with `./`, cut here). A case passes when the exit status is the
 expected one (not 0, not a signal), it ends within 60 s, and the message names the file, the line
-where there is one, the keyword, and what was expected. Rows marked "known defect" are
-registered as `reliability.DISABLED_<id>`: they show what the message should be and will pass
-once the defect (in code owned elsewhere) is fixed.
+where there is one, the keyword, and what was expected. A case found failing the standard is
+registered as `reliability.DISABLED_<id>` (the table says "known defect") until it is fixed; the
+five found so far (a misspelt solidFraction, a missing startTime, a refused fixed time step,
+particles outside their cavity or overlapping at the start) are fixed and enabled.
 """
 
 DOC_FOOTER = """

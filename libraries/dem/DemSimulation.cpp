@@ -53,7 +53,9 @@ void DemSimulation::updateContactSearch(std::optional<bool> particlesBeyondSkin)
     for (const auto& mesh : meshes_)
         rebuild = rebuild || mesh.wall.largestNodeDisplacementSinceBuild() > 0.5 * settings_.skin;
     // A plane may be moved or turned by its velocity or by the caller.
-    for (std::size_t w = 0; w < planes_.size(); ++w) {
+    // (Before the first build there is nothing to compare with: the stale flag forces it.)
+    if (planesAtBuild_.size() != planes_.size()) rebuild = true;
+    for (std::size_t w = 0; w < planes_.size() && !rebuild; ++w) {
         const PlaneWall& built = planesAtBuild_[w];
         rebuild = rebuild || std::abs(dot(planes_[w].point - built.point, built.normal)) > 0.5 * settings_.skin ||
                   squaredNorm(planes_[w].normal - built.normal) > 0.0;

@@ -88,8 +88,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     dem::DemSettings demSettings;
     demSettings.skin = 0.2 * smallestRadius(particles);
     // Weight from the physical masses: density scaling adds inertia, not weight.
-    demSettings.gravity = settings_.control.gravity;
-    for (double* c : {&demSettings.gravity.x, &demSettings.gravity.y, &demSettings.gravity.z}) *c /= q.particleDensityScaling;
+    demSettings.gravity = settings_.control.gravity * (1.0 / q.particleDensityScaling);
     demSettings.accumulation = settings_.control.deterministic ? dem::ForceAccumulation::deterministic : dem::ForceAccumulation::direct;
     dem_ = std::make_unique<dem::DemSimulation>(std::move(particles), materials, settings_.contact, demSettings);
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);

@@ -102,9 +102,13 @@ private:
     bool firstHalfStep(bool checkNeighbourList);
     // Forces, torques and wall reactions (ForceSweep.cpp); with halfKickAfterwards each particle
     // also gets the second half-kick of velocity Verlet as soon as its force is complete.
-    void evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin = std::nullopt);
+    // alreadyPacked: the packed copies (sweep_) are current, made by firstHalfStep.
+    void evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin = std::nullopt,
+                        bool alreadyPacked = false);
     // The packed copies the force sweep reads (PairContact.hpp), from particles_.
     void packForSweep(bool threaded);
+    // The first row of each thread's block in the force sweep, for this many threads.
+    void updateSweepBlocks(std::size_t threads);
 
     ParticleData particles_;
     MaterialTable materials_;
@@ -126,6 +130,8 @@ private:
         bool touching = false;
     };
     std::vector<CrossPair> crossPairs_; // indexed by pair; only the cross pairs are written
+    std::vector<std::size_t> sweepBlockStart_; // [thread]: first row of its block; back() = particles
+    std::size_t sweepBlocksBuild_ = 0;         // the neighbour-list build they were made for
     SweepParticles sweep_;              // packed copies of the particles for the force sweep
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;

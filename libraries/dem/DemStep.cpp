@@ -1,8 +1,10 @@
 // One velocity-Verlet step in two sweeps over the particles: the first half-step (half-kick,
-// drift, neighbour-list test) and the force sweep (ForceSweep.cpp), which
+// drift, the packed copies for the sweep, neighbour-list test) and the force sweep
+// (ForceSweep.cpp), which
 // ends with each particle's second half-kick. A settled bed has only a few pairs per particle, so
 // every extra pass over the particle arrays is a sizeable share of the step.
 #include "dem/DemSimulation.hpp"
+#include "dem/PairContact.hpp"
 
 #include <span>
 
@@ -23,30 +25,40 @@ bool DemSimulation::firstHalfStep(bool checkNeighbourList)
                             wz = p.wz;
     const std::span<const double> fx = p.fx, fy = p.fy, fz = p.fz, tx = p.tx, ty = p.ty, tz = p.tz;
     const std::span<const double> mass = p.mass, inertia = p.inertia, radius = p.radius;
+    const std::span<const int> material = p.material;
+    sweep_.resize(n);
+    const std::span<PackedPosition> position = sweep_.position;
+    const std::span<PackedMotion> motion = sweep_.motion;
+    const std::span<PackedLoad> load = sweep_.load;
     const NeighbourList::BuildReference built = neighbours_.buildReference();
     bool beyondSkin = false;
 #pragma omp parallel if (n >= settings_.minimumParticlesForThreads)
     {
-#pragma omp for simd schedule(static) nowait
+        // Each loop also writes the packed copies the force sweep reads (PairContact.hpp), so
+        // that the sweep needs no packing pass of its own over the same arrays.
+#pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
             const double halfOverMass = half / mass[i];
-            vx[i] += halfOverMass * fx[i] + half * g.x;
-            vy[i] += halfOverMass * fy[i] + half * g.y;
-            vz[i] += halfOverMass * fz[i] + half * g.z;
+            PackedMotion& m = motion[i];
+            m.vx = vx[i] += halfOverMass * fx[i] + half * g.x;
+            m.vy = vy[i] += halfOverMass * fy[i] + half * g.y;
+            m.vz = vz[i] += halfOverMass * fz[i] + half * g.z;
+            m.mass = mass[i];
         }
-#pragma omp for simd schedule(static) nowait
+#pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
             const double halfOverInertia = half / inertia[i];
-            wx[i] += halfOverInertia * tx[i];
-            wy[i] += halfOverInertia * ty[i];
-            wz[i] += halfOverInertia * tz[i];
+            PackedMotion& m = motion[i];
+            m.wx = wx[i] += halfOverInertia * tx[i];
+            m.wy = wy[i] += halfOverInertia * ty[i];
+            m.wz = wz[i] += halfOverInertia * tz[i];
+            m.material = material[i];
         }
         // The same static schedule: each thread drifts the particles it has just kicked.
-#pragma omp for simd schedule(static)
+#pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            x[i] += dt * vx[i];
-            y[i] += dt * vy[i];
-            z[i] += dt * vz[i];
+            position[i] = {x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i], radius[i]};
+            load[i] = {};
         }
         if (checkNeighbourList) {
 #pragma omp for reduction(|| : beyondSkin) schedule(static)
@@ -77,8 +89,9 @@ void DemSimulation::step()
     time_ += dt;
     if (growth_)
         growth_->apply(particles_, time_);
-    // Forces at the new positions, then the second half-kick.
-    evaluateForces(true, checkHere ? std::optional<bool>(beyondSkin) : std::nullopt);
+    // Forces at the new positions, then the second half-kick. The first half-step packed the
+    // particles for the sweep, unless radius growth has changed them since.
+    evaluateForces(true, checkHere ? std::optional<bool>(beyondSkin) : std::nullopt, !growth_);
 }
 
 void DemSimulation::run(std::size_t steps)

@@ -7,11 +7,12 @@
 // again in this sweep. Every particle's sum is one fixed chain, whatever the thread count: minus
 // its pairs (i', i) in increasing i', then its own row in increasing partner, then its walls.
 //
-// Threads own contiguous blocks of rows [begin, end). A pair whose second particle lies in a
-// later block (a cross pair) is computed beforehand by the owner of that particle, which puts it
-// at the front of its chain in the order above and leaves the result, spring included, for the
-// row's owner (crossPairs_). After a barrier each thread runs its own rows and writes no
-// particle outside its block, so there are no races and no per-pair buffers for the others.
+// Threads own contiguous blocks of rows [begin, end) of about equal work (updateSweepBlocks). A
+// pair whose second particle lies in a later block (a cross pair) is computed beforehand by the
+// owner of that particle, which puts it at the front of its chain in the order above and leaves
+// the result, spring included, for the row's owner (crossPairs_). Each thread runs its rows that
+// have no cross pair first, then waits at one barrier for the cross pairs of its last rows; it
+// writes no particle outside its block, so there are no races and no per-pair buffers.
 #include "dem/DemSimulation.hpp"
 
 #include "dem/ContactKernel.hpp"
@@ -30,9 +31,7 @@ void DemSimulation::packForSweep(bool threaded)
     // Short loops of few arrays each (see firstHalfStep).
     const ParticleData& p = particles_;
     const std::size_t n = p.size();
-    sweep_.position.resize(n);
-    sweep_.motion.resize(n);
-    sweep_.load.resize(n);
+    sweep_.resize(n);
     const std::span<PackedPosition> position = sweep_.position;
     const std::span<PackedMotion> motion = sweep_.motion;
     const std::span<PackedLoad> load = sweep_.load;
@@ -60,7 +59,39 @@ void DemSimulation::packForSweep(bool threaded)
     }
 }
 
-void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin)
+void DemSimulation::updateSweepBlocks(std::size_t threads)
+{
+    // Equal shares of the estimated work, not of the particles: a settled bed's lower layers have
+    // more pairs than its top, and only the particles near the walls have wall contacts (the
+    // benchmark bed split by count: a sixth of the two threads' time went in waiting). Cost of a
+    // row, in units of one listed pair: one for the particle's own integration and packing, one
+    // per listed pair, one and a half per candidate plane.
+    const std::size_t n = particles_.size();
+    if (sweepBlocksBuild_ == neighbours_.buildCount() && sweepBlockStart_.size() == threads + 1 &&
+        sweepBlockStart_.back() == n)
+        return;
+    const auto rowStart = neighbours_.rowStart();
+    const auto cost = [&](std::size_t i) {
+        return 1.0 + static_cast<double>(rowStart[i + 1] - rowStart[i]) +
+               1.5 * std::popcount(planeCandidates_.empty() ? 0u : planeCandidates_[i]);
+    };
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        total += cost(i);
+    sweepBlockStart_.assign(threads + 1, n);
+    sweepBlockStart_[0] = 0;
+    double running = 0.0;
+    std::size_t block = 1;
+    for (std::size_t i = 0; i < n && block < threads; ++i) {
+        running += cost(i);
+        while (block < threads && running >= total * static_cast<double>(block) / static_cast<double>(threads))
+            sweepBlockStart_[block++] = i + 1;
+    }
+    sweepBlocksBuild_ = neighbours_.buildCount();
+}
+
+void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin,
+                                   bool alreadyPacked)
 {
     updateContactSearch(particlesBeyondSkin);
     ParticleData& p = particles_;
@@ -70,11 +101,14 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
     const auto partner = neighbours_.partner();
     const auto history = neighbours_.contactHistory();
     const bool threaded = n >= settings_.minimumParticlesForThreads;
-    packForSweep(threaded);
+    if (!alreadyPacked)
+        packForSweep(threaded);
     const std::span<PackedLoad> load = sweep_.load;
     const std::span<PackedMotion> motion = sweep_.motion;
     if (threaded && omp_get_max_threads() > 1 && crossPairs_.size() < partner.size())
         crossPairs_.resize(partner.size());
+    if (threaded && omp_get_max_threads() > 1)
+        updateSweepBlocks(static_cast<std::size_t>(omp_get_max_threads()));
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     // Local views: the sweep writes through them, and plain spans let the compiler keep the
     // array addresses in registers.
@@ -143,7 +177,11 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
         {
             const auto threads = static_cast<std::size_t>(omp_get_num_threads());
             const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-            const std::size_t begin = n * thread / threads, end = n * (thread + 1) / threads;
+            // The blocks of equal work (updateSweepBlocks); equal counts if the team is not the
+            // size they were made for. Any split gives the same sums (see the top of this file).
+            const bool weighted = sweepBlockStart_.size() == threads + 1 && sweepBlockStart_.back() == n;
+            const std::size_t begin = weighted ? sweepBlockStart_[thread] : n * thread / threads;
+            const std::size_t end = weighted ? sweepBlockStart_[thread + 1] : n * (thread + 1) / threads;
             WallContactScratch& scratch = scratch_[thread];
             if (threads > 1) {
                 // The cross pairs into this block, at the front of each particle's chain.
@@ -167,46 +205,63 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                     }
                     load[j] = {force, torque};
                 }
+            }
+            // Rows before the first one with a partner in a later block read no cross pair, so
+            // they run before the barrier: the thread that owns them does not wait while the
+            // next block's thread computes the cross pairs (rows are sorted by partner: a row's
+            // last partner is its largest).
+            std::size_t firstCrossRow = end;
+            if (threads > 1)
+                for (std::size_t i = begin; i < end; ++i)
+                    if (rowStart[i + 1] > rowStart[i] && static_cast<std::size_t>(partner[rowStart[i + 1] - 1]) >= end) {
+                        firstCrossRow = i;
+                        break;
+                    }
+            const auto sweepRows = [&](std::size_t from, std::size_t to) {
+                for (std::size_t i = from; i < to; ++i) {
+                    const RowParticle a = pairContact.row(i);
+                    Vec3 force = load[i].force, torque = load[i].torque; // from earlier rows
+                    for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+                        const auto j = static_cast<std::size_t>(partner[k]);
+                        if (j >= end) {
+                            const CrossPair& c = crossPairs_[k];
+                            history[k] = c.shear;
+                            if (c.touching) {
+                                force += c.result.force;
+                                torque += c.result.torqueFirst;
+                            }
+                            continue;
+                        }
+                        PairResult r;
+                        if (!pairContact(a, j, history[k], r))
+                            continue;
+                        force += r.force;
+                        torque += r.torqueFirst;
+                        load[j].force -= r.force;
+                        load[j].torque += r.torqueSecond;
+                    }
+                    wallContacts(i, a, force, torque, scratch);
+                    // Results go to the packed copies first (lines already in cache; no later row
+                    // reads particle i) and to ParticleData in the short loops below.
+                    load[i] = {force, torque};
+                    if (halfKickAfterwards) {
+                        // The second half-kick of velocity Verlet, as soon as the force is complete.
+                        const double overMass = halfStep / a.mass, overInertia = halfStep / inertia[i];
+                        PackedMotion& m = motion[i];
+                        m.vx = a.velocity.x + (overMass * force.x + halfStep * gravity.x);
+                        m.vy = a.velocity.y + (overMass * force.y + halfStep * gravity.y);
+                        m.vz = a.velocity.z + (overMass * force.z + halfStep * gravity.z);
+                        m.wx = a.angularVelocity.x + overInertia * torque.x;
+                        m.wy = a.angularVelocity.y + overInertia * torque.y;
+                        m.wz = a.angularVelocity.z + overInertia * torque.z;
+                    }
+                }
+            };
+            sweepRows(begin, firstCrossRow);
+            if (threads > 1) {
 #pragma omp barrier
             }
-            for (std::size_t i = begin; i < end; ++i) {
-                const RowParticle a = pairContact.row(i);
-                Vec3 force = load[i].force, torque = load[i].torque; // from earlier rows
-                for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-                    const auto j = static_cast<std::size_t>(partner[k]);
-                    if (j >= end) {
-                        const CrossPair& c = crossPairs_[k];
-                        history[k] = c.shear;
-                        if (c.touching) {
-                            force += c.result.force;
-                            torque += c.result.torqueFirst;
-                        }
-                        continue;
-                    }
-                    PairResult r;
-                    if (!pairContact(a, j, history[k], r))
-                        continue;
-                    force += r.force;
-                    torque += r.torqueFirst;
-                    load[j].force -= r.force;
-                    load[j].torque += r.torqueSecond;
-                }
-                wallContacts(i, a, force, torque, scratch);
-                // Results go to the packed copies first (lines already in cache; no later row
-                // reads particle i) and to ParticleData in the short loops below.
-                load[i] = {force, torque};
-                if (halfKickAfterwards) {
-                    // The second half-kick of velocity Verlet, as soon as the force is complete.
-                    const double overMass = halfStep / a.mass, overInertia = halfStep / inertia[i];
-                    PackedMotion& m = motion[i];
-                    m.vx = a.velocity.x + (overMass * force.x + halfStep * gravity.x);
-                    m.vy = a.velocity.y + (overMass * force.y + halfStep * gravity.y);
-                    m.vz = a.velocity.z + (overMass * force.z + halfStep * gravity.z);
-                    m.wx = a.angularVelocity.x + overInertia * torque.x;
-                    m.wy = a.angularVelocity.y + overInertia * torque.y;
-                    m.wz = a.angularVelocity.z + overInertia * torque.z;
-                }
-            }
+            sweepRows(firstCrossRow, end);
             // Back to the struct-of-arrays state, each thread its own block.
             for (std::size_t i = begin; i < end; ++i) {
                 fx[i] = load[i].force.x; fy[i] = load[i].force.y; fz[i] = load[i].force.z;

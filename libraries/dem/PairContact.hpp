@@ -36,6 +36,13 @@ struct SweepParticles {
     std::vector<PackedPosition> position;
     std::vector<PackedMotion> motion;
     std::vector<PackedLoad> load;
+
+    void resize(std::size_t n)
+    {
+        position.resize(n);
+        motion.resize(n);
+        load.resize(n);
+    }
 };
 
 struct RowParticle {

@@ -36,7 +36,13 @@ void ExplicitSolver::checkElements(double dt) const
     if (growing) {
         msg << " while the energy was growing out of balance (balance error " << 100 * e.relativeBalanceError()
             << "%, kinetic energy x" << kineticGrowth_ << " in one step). The time step " << dt
-            << " s is likely above the stability limit (estimate " << criticalTimeStep() << " s): use stableTimeStep()";
+            << " s is likely above the stability limit";
+        // On a folded mesh the estimate is meaningless (an inverted element has no positive
+        // critical step), so it is quoted only when it is one.
+        const double estimate = criticalTimeStep();
+        if (std::isfinite(estimate) && estimate > 0)
+            msg << " (estimate " << estimate << " s)";
+        msg << ": use stableTimeStep()";
         throw InstabilityError(msg.str());
     }
     msg << ": the mesh folded; reduce the load rate or the time step, or refine the mesh";

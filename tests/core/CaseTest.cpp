@@ -15,7 +15,9 @@ class CaseDir : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        root = std::filesystem::temp_directory_path() / "softgrainCaseTest";
+        // One folder per test: ctest runs the tests of this fixture in parallel processes.
+        root = std::filesystem::temp_directory_path() /
+               (std::string("softgrainCaseTest_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::remove_all(root);
         for (const char* t : {"0", "0.5", "1", "10", "constant", "system", ".0.7.writing-1"})
             std::filesystem::create_directories(root / t);

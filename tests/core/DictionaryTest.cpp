@@ -161,7 +161,9 @@ class IncludeFiles : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        dir = std::filesystem::temp_directory_path() / ("softgrainInclude" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+        // One folder per test: ctest runs the tests of this fixture in parallel processes.
+        dir = std::filesystem::temp_directory_path() /
+              (std::string("softgrainInclude_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::create_directories(dir);
     }
     void TearDown() override { std::filesystem::remove_all(dir); }

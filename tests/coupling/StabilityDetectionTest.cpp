@@ -256,4 +256,43 @@ TEST(StabilityDetection, HourglassModesWithControlOffAreDetected)
     expectCleanControlAndNamedFailure(pointLoad(1.0), pointLoad(0.0), "hourglass control off", {"hourglass", "maxHourglassFraction"});
 }
 
+// (g) A collapsing membrane. The plate's top face pressed by a uniform pressure ramped to 40 % of
+// the membrane's Young's modulus over 5 ms. St Venant-Kirchhoff's compressive stress peaks at a
+// stretch of 1/sqrt(3) (about 0.19 E in uniaxial compression) and falls beyond it, so no stress
+// can carry that pressure: the cells thin towards zero thickness, the stable step (cell length
+// over wave speed) with them, and the run stops when the step falls below
+// failure/minTimeStepFraction of its first value, saying so and naming the likely causes (the
+// step re-estimated as demFemSolver does it, CoupledSolver::timeStepCheckDue: every 10 cycles,
+// the step then fell to 0.014 of its first and the element inverted before the next check). The
+// control, the same plate as neo-Hookean (its stress grows without bound in compression), carries
+// the pressure and runs the same 20 ms clean.
+std::optional<std::string> pressedPlate(const std::string& model)
+{
+    auto s = plateSettings();
+    const double young = 0.1424e6;
+    s.membrane.materialModel = model;
+    if (model == "stVenantKirchhoff") s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(young, 0.48);
+    s.control.quasiStatic.membraneDamping = 200;
+    coupling::CoupledSolver solver(s, plate(), dem::ParticleData{});
+    solver.fem().addFollowerPressure("zmax", [young](double t) { return 0.4 * young * std::min(t / 5e-3, 1.0); });
+    try {
+        for (int cycle = 0; cycle < 200000 && solver.time() < 0.02; ++cycle) {
+            solver.advanceCycle();
+            solver.checkHealth(solver.diagnostics());
+            if (solver.timeStepCheckDue()) solver.updateTimeSteps(); // as demFemSolver does
+        }
+    } catch (const std::exception& e) {
+        std::printf("%s: t = %.6g s\n", model.c_str(), solver.time());
+        return std::string(e.what());
+    }
+    std::printf("%s: t = %.6g s, step %.4g s\n", model.c_str(), solver.time(), solver.timeSteps().fem);
+    return std::nullopt;
+}
+
+TEST(StabilityDetection, CollapsingMembraneIsStopped)
+{
+    expectCleanControlAndNamedFailure(pressedPlate("neoHookean"), pressedPlate("stVenantKirchhoff"), "St Venant-Kirchhoff plate at 0.4 E",
+                                      {"collapsed", "minTimeStepFraction", "St Venant-Kirchhoff"});
+}
+
 } // namespace

@@ -236,7 +236,7 @@ int main(int argc, char* argv[])
         }
         try {
             while (solver.time() < endTime - 1e-9 * steps.fem) {
-                if (solver.cycles() % 10 == 0 && solver.updateTimeSteps())
+                if (solver.timeStepCheckDue() && solver.updateTimeSteps())
                     std::printf("Time steps shortened to DEM %.4g s, FEM %.4g s: the membrane's stable step fell as it deformed\n", steps.dem, steps.fem);
                 // Land exactly on the next write time, without leaving a sliver of a step.
                 const double remaining = std::min(nextWrite, endTime) - solver.time();

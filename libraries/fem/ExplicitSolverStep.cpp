@@ -62,9 +62,18 @@ void ExplicitSolver::checkEnergy(double dt) const
     else
         msg << "energy balance error " << e.balanceError() << " J is " << 100 * e.relativeBalanceError() << "% of the energy scale "
             << e.scale() << " J (tolerance " << 100 * options_.energyBalanceTolerance << "%)";
-    msg << "; kinetic " << e.kinetic << " J, internal " << e.internal << " J, external work " << e.externalWork
-        << " J. The time step " << dt << " s is likely above the stability limit (estimate " << criticalTimeStep()
-        << " s): use stableTimeStep()";
+    msg << "; kinetic " << e.kinetic << " J, internal " << e.internal << " J, external work " << e.externalWork << " J. ";
+    // The step is the likely cause only when it is not well below the estimated limit: a coupled
+    // run stopped here at 0.56 of the estimate (8 mm particles striking the membrane early in the
+    // ramp), where "above the stability limit" would send the user to the wrong knob.
+    const double estimate = criticalTimeStep();
+    if (std::isfinite(estimate) && estimate > 0 && dt < 0.9 * estimate)
+        msg << "The time step " << dt << " s is below the estimated stability limit (" << estimate
+            << " s), so the step is probably not the cause: the loads changed faster than the membrane's energy account"
+               " follows (impacts of heavy particles, a snap-through of the wall, a load applied too fast); a longer"
+               " actuationTime or more membraneDamping";
+    else
+        msg << "The time step " << dt << " s is likely above the stability limit (estimate " << estimate << " s): use stableTimeStep()";
     throw InstabilityError(msg.str());
 }
 

@@ -61,10 +61,10 @@ public:
     // The membrane's stable step falls as its elements shrink and distort: re-estimate it and
     // shorten both steps when needed (never lengthen them). Returns true when they changed.
     bool updateTimeSteps();
-    // Whether updateTimeSteps is due after this cycle: every 10 cycles (the estimate costs about
-    // a tenth of a membrane step), every cycle once the step has fallen below a tenth of its first
+    // Whether updateTimeSteps is due after this cycle: every 10 cycles (the estimate is a pass
+    // over every element), every cycle once the step has fallen below a tenth of its first
     // value. Why: a collapsing element thins within a few cycles (a St Venant-Kirchhoff plate
-    // pressed beyond its compressive limit went from 0.03 of its first step to inverted within
+    // pressed beyond its compressive limit went from 0.014 of its first step to inverted within
     // ten cycles); checked every cycle, the collapse is stopped as such (failure/
     // minTimeStepFraction) instead of surfacing as an inverted element blamed on the step.
     bool timeStepCheckDue() const { return cycles() % (steps_.fem < 0.1 * steps_.femCritical ? 1 : 10) == 0; }

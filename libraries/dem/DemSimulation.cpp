@@ -79,7 +79,7 @@ void DemSimulation::updateContactSearch(std::optional<bool> particlesBeyondSkin)
     contactSearchStale_ = false;
 }
 
-double DemSimulation::contactElasticEnergy() const
+double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
 {
     const ParticleData& p = particles_;
     const auto hertzEnergy = [](const PairElasticity& e, double effectiveRadius, double overlap) {
@@ -88,7 +88,10 @@ double DemSimulation::contactElasticEnergy() const
     double energy = 0.0;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
-    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+    const auto counted = [&](std::size_t i) { return !chamber || p.chamber[i] == *chamber; };
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i) {
+        if (!counted(i))
+            continue;
         for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
             const auto j = static_cast<std::size_t>(partner[k]);
             const double overlap = p.radius[i] + p.radius[j] - norm(p.position(i) - p.position(j));
@@ -96,7 +99,10 @@ double DemSimulation::contactElasticEnergy() const
                 energy += hertzEnergy(elasticity_(p.material[i], p.material[j]), reducedValue(p.radius[i], p.radius[j]),
                                       overlap);
         }
+    }
     for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!counted(i))
+            continue;
         for (const auto& plane : planes_) {
             const double overlap = p.radius[i] - plane.signedDistance(p.position(i));
             if (overlap > 0.0)

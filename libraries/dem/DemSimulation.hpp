@@ -86,8 +86,9 @@ public:
     void restoreState(const DemState& state);
 
     [[nodiscard]] const NeighbourList& neighbourList() const { return neighbours_; }
-    // Normal elastic (Hertz) energy stored in all current contacts, J.
-    [[nodiscard]] double contactElasticEnergy() const;
+    // Normal elastic (Hertz) energy stored in all current contacts, J; with a chamber id, in the
+    // contacts of that chamber's particles (a pair counted once, as its first particle's).
+    [[nodiscard]] double contactElasticEnergy(std::optional<int> chamber = std::nullopt) const;
     [[nodiscard]] std::size_t particleContactCount() const;
 
 private:

@@ -11,7 +11,9 @@
 #     (delta = (3 F / (4 E* sqrt R*))^(2/3)); the tolerance leaves room for what is still moving
 #     at maxTime.
 #   - refusals, before any work and with a non-zero exit: a count that does not fit the cavity
-#     (above random close packing), and particles wider than the cavity.
+#     (above random close packing), and particles wider than the cavity; after the settling, a
+#     chamber still compressed beyond a given settling/maxOverlap (more than fit at rest), which
+#     without maxOverlap is a warning.
 set -euo pipefail
 project="$1" work="$2"
 . "$project/etc/bashrc"
@@ -33,7 +35,7 @@ chamber2 { material pmma; diameter 0.006; solidFraction $phi2; seed 2; }
 settling
 {
     mode gravity; gravity (0 0 -9.81); insertionSolidFraction 0.25; growthTime 0.02;
-    kineticEnergyPerParticle 1e-11; maxTime 0.05; timeStepFraction 0.2;
+    kineticEnergyPerParticle 1e-11; maxTime 0.05; timeStepFraction 0.2; ${2:-}
 }
 DICT
 }
@@ -106,4 +108,27 @@ refuse() { # name, chamber 1's entries, expected text
 }
 refuse tooMany "diameter 0.004; count 100000;" "random close packing"
 refuse tooWide "diameter 0.03; count 10;" "do not fit"
+
+# A chamber that settles still compressed holds more particles than fit at rest: 8 mm spheres at
+# 0.55 in the 20 mm chamber (the diameterRatio study's beta = 2) jam with overlaps of about 5 % of
+# a radius. Without settling/maxOverlap it is a warning naming chamber 1's request (line 2) and the
+# bed is written; with maxOverlap 0.03 it fails after the settling, with a fraction below the
+# request that fits, and writes nothing.
+writeDict "diameter 0.008; solidFraction 0.55;"
+rm -rf 0
+packParticles > log.overfilled 2>&1 || { echo "FAIL  overfilled: refused without maxOverlap"; cat log.overfilled; exit 1; }
+grep -q "^Warning: ./system/packParticlesDict:2: keyword 'solidFraction': the settled bed is still compressed" log.overfilled ||
+    { echo "FAIL  overfilled: no warning pointing at chamber1's solidFraction"; cat log.overfilled; exit 1; }
+[ -e 0/particles ] || { echo "FAIL  overfilled: 0/particles not written after a warning"; exit 1; }
+echo "ok    overfilled: warned, $(grep -o 'largest overlap [0-9.e-]* of a radius between particles' log.overfilled)"
+writeDict "diameter 0.008; solidFraction 0.55;" "maxOverlap 0.03;"
+rm -rf 0
+if packParticles > log.refuse.overfilled 2>&1; then echo "FAIL  overfilled: packParticles accepted it"; cat log.refuse.overfilled; exit 1; fi
+grep -q "packParticlesDict:2: keyword 'solidFraction': the settled bed is still compressed" log.refuse.overfilled ||
+    { echo "FAIL  overfilled: the message does not point at chamber1's solidFraction"; cat log.refuse.overfilled; exit 1; }
+[ -e 0/particles ] && { echo "FAIL  overfilled: 0/particles was written"; exit 1; }
+atRest=$(sed -n 's/.*would leave a solid fraction of \([0-9.]*\).*/\1/p' log.refuse.overfilled)
+awk -v f="$atRest" 'BEGIN { exit !(f > 0.3 && f < 0.55) }' ||
+    { echo "FAIL  overfilled: the fraction that fits ('$atRest') is not below the request"; exit 1; }
+echo "ok    overfilled refused with maxOverlap 0.03; at least $atRest fits at rest"
 echo "packParticles: OK"

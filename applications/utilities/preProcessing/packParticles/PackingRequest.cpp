@@ -115,6 +115,8 @@ PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::Mater
     r.settling.kineticEnergyPerParticle = s.getPositive("kineticEnergyPerParticle");
     r.settling.maxTime = s.getPositive("maxTime");
     r.settling.timeStepFraction = s.getInRange("timeStepFraction", 0.0, 0.5, true, false);
+    if (s.found("maxOverlap"))
+        r.settling.maxOverlap = s.getInRange("maxOverlap", 0.0, 0.5, true, false);
     if (r.settling.maxTime <= r.settling.growthTime)
         throw s.error("maxTime", "expected maxTime > growthTime");
     return r;

@@ -37,6 +37,10 @@ struct SettlingRequest {
     double kineticEnergyPerParticle = 1e-11; // J: settled below this mean
     double maxTime = 0.5;                 // s of settling before giving up
     double timeStepFraction = 0.2;        // of the Rayleigh step
+    // Largest overlap (of a radius) a settled bed may keep, if given: a bed still compressed past
+    // it was asked for more particles than its cavity holds at rest and is refused. Not given, a
+    // compressed bed is only reported (docs/dem.md, "An overfilled chamber").
+    std::optional<double> maxOverlap;
 };
 
 struct PackingRequest {

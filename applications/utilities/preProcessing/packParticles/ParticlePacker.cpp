@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <unordered_map>
@@ -218,6 +219,7 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
                 volume += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
             }
         summary.solidFraction = volume / cavities[c].volume();
+        summary.storedEnergy = sim.contactElasticEnergy(request.chambers[c].chamberId);
         result.chambers.push_back(summary);
     }
     const auto& list = sim.neighbourList();
@@ -244,6 +246,37 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
     }
     result.particles = sim.particles();
     return result;
+}
+
+std::optional<OverfillFinding> checkOverfill(const ChamberRequest& request, const ChamberSummary& settled,
+                                             const SettlingRequest& settling)
+{
+    const double largest = std::max(settled.largestOverlapRatio, settled.largestWallOverlapRatio);
+    const double limit = settling.maxOverlap.value_or(std::numeric_limits<double>::infinity());
+    if (largest <= std::min(compressedBedOverlap, limit))
+        return std::nullopt;
+    const bool refused = largest > limit;
+    // Removing a pair overlap takes half of it from each radius, a wall overlap all of it.
+    const double shrink = 1.0 - std::max(0.5 * settled.largestOverlapRatio, settled.largestWallOverlapRatio);
+    const double atRest = settled.solidFraction * shrink * shrink * shrink;
+    std::string text = "the settled bed is still compressed: largest overlap " + shortNumber(settled.largestOverlapRatio) +
+                       " of a radius between particles, " + shortNumber(settled.largestWallOverlapRatio) +
+                       " against the walls";
+    text += (refused ? ", above settling/maxOverlap " + shortNumber(limit)
+                     : " (a bed at rest keeps below " + shortNumber(compressedBedOverlap) + ")") +
+            ", storing " + shortNumber(settled.storedEnergy) + " J in its contacts. ";
+    text += std::to_string(settled.count) + " particles of diameter up to " + shortNumber(request.diameter.largest) +
+            " m (solid fraction " + shortNumber(settled.solidFraction) + ") " +
+            (refused ? "do not fit this cavity at rest" : "fit this cavity only pressed together") +
+            ": a cavity a few diameters wide holds fewer large particles than a wide one, because the layer along its"
+            " walls is loose. Shrinking every particle until its largest overlap vanished would leave a solid fraction"
+            " of " +
+            shortNumber(atRest) + (refused ? ": ask for a lower solidFraction or count, or smaller particles (or raise"
+                                             " maxOverlap, knowing that the bed will push the membrane out when the run"
+                                             " starts)"
+                                           : "; the bed will push the membrane out when the run starts (set"
+                                             " settling/maxOverlap to refuse such a bed)");
+    return OverfillFinding{refused, text};
 }
 
 } // namespace softgrain::packing

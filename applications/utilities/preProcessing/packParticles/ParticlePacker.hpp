@@ -12,6 +12,7 @@
 #include "dem/ContactModel.hpp"
 #include "dem/ParticleData.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct ChamberSummary {
     double solidFraction = 0.0;      // particle volume / cavity volume
     double largestOverlapRatio = 0.0;     // largest particle-particle overlap / smaller radius
     double largestWallOverlapRatio = 0.0; // largest particle-wall overlap / radius
+    double storedEnergy = 0.0;            // J, Hertz energy in the chamber's contacts (packing stiffness)
 };
 
 struct PackingResult {
@@ -41,5 +43,24 @@ struct PackingResult {
 PackingResult packParticles(const PackingRequest& request, const std::vector<CavitySurface>& cavities,
                             const std::vector<std::size_t>& counts, const dem::MaterialTable& materials,
                             const dem::ContactModel& contact);
+
+// Above this largest overlap (of a radius) a settled bed is reported as compressed: it will push
+// the membrane out when the run starts. What that costs (docs/dem.md, "An overfilled chamber"):
+// 8 mm spheres at solid fraction 0.55 in the full-size finger settle with 0.054 and store 1.4 J,
+// and the coupled run stopped 13 ms in on the membrane's energy balance; the default 6 mm at 0.55
+// settles with 0.005 and stores 1.6e-3 J, against a final membrane strain energy of 0.39 J.
+inline constexpr double compressedBedOverlap = 0.01;
+
+struct OverfillFinding {
+    bool refused = false; // above settling.maxOverlap (when given): the request does not fit at rest
+    std::string message;  // what was found and what fits, for a warning or the refusal
+};
+
+// A settled chamber whose largest overlap (particles or walls) is above compressedBedOverlap
+// (warning) or a given settling.maxOverlap (refusal); nothing for a bed at rest. The message gives the
+// fraction left once every particle shrinks until its largest overlap vanishes, a lower bound of
+// what fits at rest.
+std::optional<OverfillFinding> checkOverfill(const ChamberRequest& request, const ChamberSummary& settled,
+                                             const SettlingRequest& settling);
 
 } // namespace softgrain::packing

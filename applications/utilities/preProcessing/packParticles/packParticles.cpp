@@ -11,7 +11,10 @@
 //     walls while the particles grow back to full size and settle (under gravity or by
 //     compression alone) until the mean kinetic energy falls below the threshold; 3. writes
 //     0/particles (docs/formats.md) and VTK/particles_0.vtp (radius and chamber as point data),
-//     and prints per chamber the count, solid fraction and largest overlap.
+//     and prints per chamber the count, solid fraction, largest overlap and stored contact
+//     energy. A bed settled with overlaps above 0.01 of a radius is still compressed (more
+//     particles than fit at rest; it will push the membrane out when the run starts): a warning
+//     naming the chamber and a fraction that fits, or a refusal above settling/maxOverlap.
 //
 // Usage
 //     packParticles [-case DIR]
@@ -76,14 +79,32 @@ int main(int argc, char* argv[])
             std::printf("Settled after %.4f s: mean kinetic energy %.3e J per particle\n", result.settlingTime,
                         result.meanKineticEnergy);
         else
-            std::printf("Warning: not settled after maxTime %.4f s: mean kinetic energy %.3e J per particle is above "
-                        "the threshold %.3e J; writing the state reached (raise maxTime to settle further)\n",
+            std::printf("Not settled after maxTime %.4f s: mean kinetic energy %.3e J per particle is above the "
+                        "threshold %.3e J\n",
                         result.settlingTime, result.meanKineticEnergy, request.settling.kineticEnergyPerParticle);
         for (const auto& c : result.chambers)
-            std::printf("%s: %zu particles, solid fraction %.4f, largest overlap %.3e of a radius (walls %.3e)\n",
-                        c.name.c_str(), c.count, c.solidFraction, c.largestOverlapRatio, c.largestWallOverlapRatio);
+            std::printf("%s: %zu particles, solid fraction %.4f, largest overlap %.3e of a radius (walls %.3e), "
+                        "stored contact energy %.3e J\n",
+                        c.name.c_str(), c.count, c.solidFraction, c.largestOverlapRatio, c.largestWallOverlapRatio,
+                        c.storedEnergy);
 
-        // 3. Write 0/particles and VTK/particles_0.vtp; other files in 0/ are left alone.
+        // 3. A bed still compressed after settling was asked for more than its cavity holds at
+        //    rest: refuse it rather than hand the solver a spring that fires at its first step.
+        for (std::size_t c = 0; c < result.chambers.size(); ++c) {
+            const auto finding = packing::checkOverfill(request.chambers[c], result.chambers[c], request.settling);
+            if (!finding)
+                continue;
+            const auto& chamberDict = dict.subDict(request.chambers[c].name);
+            const char* keyword = request.chambers[c].count ? "count" : "solidFraction";
+            if (finding->refused)
+                throw chamberDict.error(keyword, finding->message);
+            std::printf("Warning: %s\n", chamberDict.error(keyword, finding->message).what());
+        }
+
+        // 4. Write 0/particles and VTK/particles_0.vtp; other files in 0/ are left alone.
+        if (!result.settled)
+            std::printf("Warning: not settled after maxTime: writing the state reached (raise maxTime to settle "
+                        "further)\n");
         std::filesystem::create_directories(theCase.time("0"));
         io::writeParticles(theCase.time("0") / "particles", result.particles);
         std::filesystem::create_directories(theCase.root() / "VTK");

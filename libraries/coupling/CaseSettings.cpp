@@ -59,6 +59,7 @@ ControlSettings readControl(const Dictionary& d)
     if (d.found("failure")) {
         const Dictionary& f = d.subDict("failure");
         c.limits.maxOverlapFraction = f.found("maxOverlapFraction") ? f.getInRange("maxOverlapFraction", 0, 1, true) : c.limits.maxOverlapFraction;
+        c.limits.energyBalanceTolerance = f.found("energyBalanceTolerance") ? f.getInRange("energyBalanceTolerance", 0, 1, true) : c.limits.energyBalanceTolerance;
         c.limits.minTimeStepFraction = f.found("minTimeStepFraction") ? f.getInRange("minTimeStepFraction", 0, 1, true) : c.limits.minTimeStepFraction;
         c.limits.maxHourglassFraction = f.found("maxHourglassFraction") ? f.getInRange("maxHourglassFraction", 0, 1, true) : c.limits.maxHourglassFraction;
         c.limits.maxKineticToInternal = f.getOrDefault<double>("maxKineticToInternal", c.limits.maxKineticToInternal);

@@ -51,6 +51,9 @@ struct QuasiStaticSettings {
 
 struct FailureLimits {
     double maxOverlapFraction = 0.5;   // largest overlap / radius before the run stops
+    // The membrane's energy balance error, relative to its energy scale, that stops the run
+    // (fem SolverOptions::energyBalanceTolerance).
+    double energyBalanceTolerance = 0.05;
     // The membrane's stable step falling below this fraction of its value at the start: an element
     // is collapsing (e.g. St Venant-Kirchhoff beyond its compression limit) and the run would
     // crawl on at ever smaller steps. (Energy growth of the membrane is caught by its own energy

@@ -60,6 +60,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.timeStepSafetyFactor = settings_.control.timeStep.femSafetyFactor;
     options.massDamping = q.membraneDamping;
     options.kineticDamping = q.kineticDamping;
+    options.energyBalanceTolerance = settings_.control.limits.energyBalanceTolerance;
     options.threads = 0;
     fem_ = std::make_unique<fem::ExplicitSolver>(mesh_, settings_.membrane.material, options);
     if (!settings_.boundary.fixedGroup.empty()) fem_->fixNodes(mesh_.nodesOf(settings_.boundary.fixedGroup));

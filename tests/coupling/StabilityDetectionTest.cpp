@@ -127,9 +127,10 @@ TEST(StabilityDetection, DemStepAboveTheRayleighStepIsRefused)
 // (b) The FEM step. A membrane plate (no particles) restored, as from a tampered restart, with a
 // FEM step 1.5 times its critical step: the membrane's energy check stops it within 200 steps,
 // saying the step is above the stability limit. The control at 0.9 of the critical step runs.
-std::optional<std::string> plateAtFemStep(double stepOverCritical)
+std::optional<std::string> plateAtFemStep(double stepOverCritical, double energyBalanceTolerance = 0.05)
 {
     auto s = plateSettings();
+    s.control.limits.energyBalanceTolerance = energyBalanceTolerance;
     s.actuation.finalStrain = -0.05;    // something to move: 5% shrinkage over 2 ms
     s.actuation.actuationTime = 2e-3;
     coupling::CoupledSolver solver(s, plate(), dem::ParticleData{});
@@ -141,6 +142,16 @@ std::optional<std::string> plateAtFemStep(double stepOverCritical)
 TEST(StabilityDetection, FemStepAboveTheCriticalStepIsDetected)
 {
     expectCleanControlAndNamedFailure(plateAtFemStep(0.9), plateAtFemStep(1.5), "FEM step 1.5 x critical", {"above the stability limit"});
+}
+
+// failure/energyBalanceTolerance reaches the membrane's check: the same unstable run with a
+// tolerance of 0.5 % stops on the balance, quoting it, before the element folds (which at the
+// default 5 % comes first, at a balance error of about 1 %).
+TEST(StabilityDetection, EnergyBalanceToleranceIsTheCaseSetting)
+{
+    const auto failure = plateAtFemStep(1.5, 0.005);
+    ASSERT_TRUE(failure) << "not stopped at a 0.5 % tolerance";
+    EXPECT_NE(failure->find("(tolerance 0.5%)"), std::string::npos) << *failure;
 }
 
 // (c) The sub-cycle count. In automatic mode a large N does not lengthen the FEM step past the

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -183,18 +184,44 @@ void CoupledSolver::chooseTimeSteps()
     dem_->setTimeStep(steps_.dem);
 }
 
+std::string CoupledSolver::describeWorstElement() const
+{
+    const auto worst = fem_->mostCompressedElement();
+    char text[320];
+    std::snprintf(text, sizeof text, "element %zu at (%.4g, %.4g, %.4g) m, at %.3g of its volume", worst.element, worst.centre.x(),
+                  worst.centre.y(), worst.centre.z(), worst.volumeRatio);
+    std::string out = text;
+    // The particle whose surface is nearest the element's centre: a large or fast one there points
+    // at a particle load rather than the actuation.
+    const dem::ParticleData& p = dem_->particles();
+    std::size_t nearest = p.size();
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double d = (Eigen::Vector3d(p.x[i], p.y[i], p.z[i]) - worst.centre).norm() - p.radius[i];
+        if (d < gap) gap = d, nearest = i;
+    }
+    if (nearest < p.size()) {
+        std::snprintf(text, sizeof text, "; nearest particle %zu (chamber %d, diameter %.3g m, speed %.3g m/s), its surface %.3g m from the element's centre",
+                      nearest, p.chamber[nearest], 2 * p.radius[nearest],
+                      Eigen::Vector3d(p.vx[nearest], p.vy[nearest], p.vz[nearest]).norm(), gap);
+        out += text;
+    }
+    return out;
+}
+
 bool CoupledSolver::updateTimeSteps()
 {
     const double stable = fem_->stableTimeStep();
     if (!(stable > 0) || !std::isfinite(stable))
         throw SimulationFailure("the membrane's stable time step is " + std::to_string(stable) + " s at t = " + std::to_string(time())
-                                + " s: an element has collapsed or inverted. The load is too large for the membrane (actuation pressure or strain), "
-                                  "or the run is not quasi-static (a longer actuationTime, more membraneDamping)");
+                                + " s: an element has collapsed or inverted (" + describeWorstElement() + "). The load is too large for the "
+                                  "membrane (actuation pressure or strain, or a particle pressing on it), or the run is not quasi-static (a "
+                                  "longer actuationTime, more membraneDamping)");
     if (stable < settings_.control.limits.minTimeStepFraction * steps_.femCritical) {
         std::ostringstream msg;
         msg << "the membrane's stable time step collapsed to " << stable << " s at t = " << time() << " s, " << stable / steps_.femCritical
             << " of its " << steps_.femCritical << " s at the start (failure/minTimeStepFraction " << settings_.control.limits.minTimeStepFraction
-            << "): an element is collapsing. Likely causes: a St Venant-Kirchhoff membrane compressed beyond its limit (use neoHookean), "
+            << "): an element is collapsing (" << describeWorstElement() << "). Likely causes: a St Venant-Kirchhoff membrane compressed beyond its limit (use neoHookean), "
                "an actuation strain or pressure too large for the membrane, or a run that is not quasi-static";
         throw SimulationFailure(msg.str());
     }

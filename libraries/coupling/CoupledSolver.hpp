@@ -100,6 +100,8 @@ public:
     double particleDensityScaling() const { return settings_.control.quasiStatic.particleDensityScaling; }
 
 private:
+    // The most compressed membrane element and the particle nearest it, for a failure message.
+    std::string describeWorstElement() const;
     void chooseTimeSteps();
     void setUpActuation();
 

@@ -130,6 +130,14 @@ public:
     // dilatational wave speed of the (mass-scaled) element. Cheap, but not a bound: on a test beam
     // the exact limit is 5% below it at nu = 0.3 and 17% below at nu = 0.49 (docs/validation-fem.md).
     double elementTimeStepEstimate() const;
+    // The element whose volume has shrunk most against its volume in the mesh (negative once it
+    // has inverted), and where it is: what a collapse or inversion message points at.
+    struct ElementHealth {
+        std::size_t element = 0;
+        double volumeRatio = 1.0;
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    };
+    ElementHealth mostCompressedElement() const;
     // The exact limit 2/omega_max of the linearised system at the current configuration, by power
     // iteration on M^-1 K (each iteration two force evaluations; converges from above, within 1%
     // in 30 iterations on the test meshes).

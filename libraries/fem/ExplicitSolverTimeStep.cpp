@@ -33,6 +33,18 @@ double ExplicitSolver::elementTimeStepEstimate() const
     return smallest;
 }
 
+ExplicitSolver::ElementHealth ExplicitSolver::mostCompressedElement() const
+{
+    ElementHealth worst;
+    worst.volumeRatio = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
+        const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
+        const double ratio = uniformGradient(xe).volume / uniformGradient(gatherNodes(mesh_.nodes, mesh_.hexes[e])).volume;
+        if (!(ratio >= worst.volumeRatio)) worst = {e, ratio, xe.rowwise().mean()};
+    }
+    return worst;
+}
+
 double ExplicitSolver::criticalTimeStep() const
 {
     const double elementEstimate = elementTimeStepEstimate();

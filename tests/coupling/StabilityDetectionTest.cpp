@@ -306,4 +306,19 @@ TEST(StabilityDetection, CollapsingMembraneIsStopped)
                                       {"collapsed", "minTimeStepFraction", "St Venant-Kirchhoff"});
 }
 
+// The collapse message points at the element: with the stable step at 0.00093 of its first value
+// the most compressed element must be nearly flat, below 1 % of its volume in the mesh.
+TEST(StabilityDetection, CollapseNamesTheMostCompressedElement)
+{
+    const auto failure = pressedPlate("stVenantKirchhoff");
+    ASSERT_TRUE(failure) << "not stopped";
+    const auto at = failure->find("of its volume");
+    ASSERT_NE(at, std::string::npos) << *failure;
+    const auto open = failure->rfind(", at ", at);
+    ASSERT_NE(open, std::string::npos) << *failure;
+    const double ratio = std::stod(failure->substr(open + 5, at - open - 5));
+    EXPECT_LT(ratio, 0.01) << *failure;
+    EXPECT_NE(failure->find("(element "), std::string::npos) << *failure;
+}
+
 } // namespace

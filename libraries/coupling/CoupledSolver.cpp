@@ -188,20 +188,21 @@ std::string CoupledSolver::describeWorstElement() const
 {
     const auto worst = fem_->mostCompressedElement();
     char text[320];
-    std::snprintf(text, sizeof text, "element %zu at (%.4g, %.4g, %.4g) m, at %.3g of its volume", worst.element, worst.centre.x(),
-                  worst.centre.y(), worst.centre.z(), worst.volumeRatio);
+    std::snprintf(text, sizeof text, "element %zu, in the mesh at (%.4g, %.4g, %.4g) m, at %.3g of its volume", worst.element,
+                  worst.meshCentre.x(), worst.meshCentre.y(), worst.meshCentre.z(), worst.volumeRatio);
     std::string out = text;
-    // The particle whose surface is nearest the element's centre: a large or fast one there points
-    // at a particle load rather than the actuation.
+    // The particle whose surface is nearest one of the element's nodes: a large or fast one there
+    // points at a particle load rather than the actuation.
     const dem::ParticleData& p = dem_->particles();
     std::size_t nearest = p.size();
     double gap = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const double d = (Eigen::Vector3d(p.x[i], p.y[i], p.z[i]) - worst.centre).norm() - p.radius[i];
-        if (d < gap) gap = d, nearest = i;
-    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (const auto& node : worst.nodes) {
+            const double d = (Eigen::Vector3d(p.x[i], p.y[i], p.z[i]) - node).norm() - p.radius[i];
+            if (d < gap) gap = d, nearest = i;
+        }
     if (nearest < p.size()) {
-        std::snprintf(text, sizeof text, "; nearest particle %zu (chamber %d, diameter %.3g m, speed %.3g m/s), its surface %.3g m from the element's centre",
+        std::snprintf(text, sizeof text, "; nearest particle %zu (chamber %d, diameter %.3g m, speed %.3g m/s), its surface %.3g m from the nearest node",
                       nearest, p.chamber[nearest], 2 * p.radius[nearest],
                       Eigen::Vector3d(p.vx[nearest], p.vy[nearest], p.vz[nearest]).norm(), gap);
         out += text;

@@ -135,7 +135,8 @@ public:
     struct ElementHealth {
         std::size_t element = 0;
         double volumeRatio = 1.0;
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        Eigen::Vector3d meshCentre = Eigen::Vector3d::Zero(); // where it is in the mesh
+        std::array<Eigen::Vector3d, 8> nodes{};               // where its nodes are now
     };
     ElementHealth mostCompressedElement() const;
     // The exact limit 2/omega_max of the linearised system at the current configuration, by power

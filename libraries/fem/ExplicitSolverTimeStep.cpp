@@ -39,8 +39,13 @@ ExplicitSolver::ElementHealth ExplicitSolver::mostCompressedElement() const
     worst.volumeRatio = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
         const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
-        const double ratio = uniformGradient(xe).volume / uniformGradient(gatherNodes(mesh_.nodes, mesh_.hexes[e])).volume;
-        if (!(ratio >= worst.volumeRatio)) worst = {e, ratio, xe.rowwise().mean()};
+        const Matrix38 Xe = gatherNodes(mesh_.nodes, mesh_.hexes[e]);
+        const double ratio = uniformGradient(xe).volume / uniformGradient(Xe).volume;
+        if (ratio >= worst.volumeRatio) continue;
+        worst.element = e;
+        worst.volumeRatio = ratio;
+        worst.meshCentre = Xe.rowwise().mean();
+        for (int k = 0; k < 8; ++k) worst.nodes[k] = xe.col(k);
     }
     return worst;
 }

@@ -51,6 +51,12 @@ void MembraneWall::updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSo
     }
     wall.setNodePositions(x_, y_, z_);
     wall.setNodeVelocities(vx_, vy_, vz_);
+    // The membrane's lumped masses (mass scaling included) for the contacts' reduced mass.
+    if (mass_.empty()) {
+        const auto m = fem.nodalMasses();
+        for (const auto n : meshNode_) mass_.push_back(m[static_cast<std::size_t>(n)]);
+    }
+    wall.setNodeMasses(mass_);
 }
 
 void MembraneWall::accumulate(const dem::TriangulatedWall& wall)

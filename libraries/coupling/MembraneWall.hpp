@@ -37,6 +37,7 @@ private:
     std::vector<std::array<int, 3>> triangles_;   // over wall nodes
     std::vector<double> x_, y_, z_, vx_, vy_, vz_;
     std::vector<double> sumFx_, sumFy_, sumFz_;
+    std::vector<double> mass_;                    // lumped FE mass of each wall node, kg
     int steps_ = 0;
     int material_;
 };

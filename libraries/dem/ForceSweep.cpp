@@ -21,6 +21,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <bit>
 #include <span>
 
@@ -123,17 +125,20 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
         const auto wallContacts = [&](std::size_t i, const RowParticle& a, Vec3& force, Vec3& torque,
                                       WallContactScratch& scratch) {
             const auto respond = [&](const Vec3& normal, double overlap, const Vec3& wallVelocity, int wallMaterial,
-                                     Vec3& shear) {
+                                     double wallMass, Vec3& shear) {
                 ContactPoint c;
                 c.normal = normal;
                 c.overlap = overlap;
                 // The contact point is on the wall surface; the wall is a sphere of infinite
-                // radius and infinite mass: R* = r, m* = m.
+                // radius, R* = r. A fixed wall is infinitely heavy, m* = m; a membrane is not: its
+                // nodes are lighter than a large particle, and damping calibrated on the particle's
+                // mass alone, applied to them, is more than their step can integrate (c dt / m_node
+                // above 2: an 8 mm particle on 2 mm membrane elements inverted one).
                 const double arm = std::max(a.radius - overlap, 0.0);
                 c.relativeVelocity = a.velocity - arm * cross(a.angularVelocity, normal) - wallVelocity;
                 c.relativeAngularVelocity = a.angularVelocity;
                 c.effectiveRadius = a.radius;
-                c.effectiveMass = a.mass;
+                c.effectiveMass = std::isfinite(wallMass) ? a.mass * wallMass / (a.mass + wallMass) : a.mass;
                 const ContactResponse response =
                     hertzMindlin(damping, tangential, rolling, elasticity_(a.material, wallMaterial), c, shear, dt);
                 force += response.force;
@@ -158,7 +163,8 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                         continue;
                     }
                     touching |= bit;
-                    respond(plane.normal, a.radius - gap, plane.velocity, plane.material, planeShear_[w][i]);
+                    respond(plane.normal, a.radius - gap, plane.velocity, plane.material,
+                            std::numeric_limits<double>::infinity(), planeShear_[w][i]);
                 }
                 planeTouching_[i] = touching;
             }
@@ -166,7 +172,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                 mesh.wall.updateContacts(i, a.position, a.radius, scratch);
                 for (auto& contact : mesh.wall.contactsOf(i))
                     contact.force = respond(contact.normal, contact.overlap, mesh.wall.velocityAt(contact),
-                                            mesh.wall.material(), contact.shear);
+                                            mesh.wall.material(), mesh.wall.massAt(contact), contact.shear);
             }
         };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -269,6 +270,22 @@ void TriangulatedWall::updateContacts(std::size_t particle, const Vec3& centre, 
             scratch.previousTaken[nearest] = 1;
         }
     }
+}
+
+void TriangulatedWall::setNodeMasses(std::span<const double> mass)
+{
+    if (mass.size() != x_.size()) throw std::invalid_argument("TriangulatedWall::setNodeMasses: one mass per node expected");
+    mass_.assign(mass.begin(), mass.end());
+}
+
+double TriangulatedWall::massAt(const WallContact& contact) const
+{
+    if (mass_.empty()) return std::numeric_limits<double>::infinity();
+    const auto& tri = triangles_[static_cast<std::size_t>(contact.triangle)];
+    double mobility = 0.0;
+    for (std::size_t k = 0; k < 3; ++k)
+        mobility += contact.weight[k] * contact.weight[k] / mass_[static_cast<std::size_t>(tri[k])];
+    return 1.0 / mobility;
 }
 
 Vec3 TriangulatedWall::velocityAt(const WallContact& contact) const

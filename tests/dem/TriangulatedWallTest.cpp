@@ -143,5 +143,37 @@ TEST(TriangulatedWall, NodeReactionsConserveMomentumAndMoment)
     EXPECT_NEAR(nodeMoment.z, -particleMoment.z, 1e-10 * momentScale);
 }
 
+// A membrane is not infinitely heavy: with node masses the contact's reduced mass takes the wall's
+// mass at the contact point, 1 / sum(w_k^2 / m_k). Reference: the restitution damping
+// coefficient, proportional to sqrt(k m*) (ContactModel.hpp). A sphere at the centroid of one
+// triangle (weights 1/3) whose nodes each weigh the sphere's mass m: wall mass 3 m, m* = 3/4 m, so
+// the damping force is sqrt(3/4) of the fixed wall's; the elastic force is the same. Tolerance
+// 1e-9 relative (round-off).
+TEST(TriangulatedWall, NodeMassesEnterTheContactsReducedMass)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double L = 5.0 * radius, overlap = 0.01 * radius, speed = 0.1;
+    const auto normalForce = [&](bool withMasses) {
+        ParticleData particles;
+        particles.addSphere({0.0, 0.0, radius - overlap}, radius, 0, materials, 0, {0.0, 0.0, -speed});
+        DemSimulation sim(particles, materials, test::frictionlessHertz(0.5), {1e-7, 0.1 * radius, {}});
+        TriangulatedWall triangle({-L, 2 * L, -L}, {-L, -L, 2 * L}, {0.0, 0.0, 0.0}, {{0, 1, 2}}, 0);
+        if (withMasses) {
+            const std::vector<double> mass(3, sim.particles().mass[0]);
+            triangle.setNodeMasses(mass);
+            WallContact atCentroid;
+            atCentroid.triangle = 0;
+            atCentroid.weight = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+            EXPECT_NEAR(triangle.massAt(atCentroid), 3 * mass[0], 1e-12 * mass[0]);
+        }
+        sim.addTriangulatedWall(std::move(triangle));
+        sim.computeForces();
+        return sim.particles().fz[0];
+    };
+    const double fixedWall = normalForce(false), membrane = normalForce(true), elastic = hertzForce(overlap);
+    ASSERT_GT(fixedWall - elastic, 0.0) << "no damping force to compare";
+    EXPECT_NEAR((membrane - elastic) / (fixedWall - elastic), std::sqrt(0.75), 1e-9);
+}
+
 } // namespace
 } // namespace softgrain::dem

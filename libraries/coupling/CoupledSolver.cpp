@@ -94,7 +94,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     demSettings.accumulation = settings_.control.deterministic ? dem::ForceAccumulation::deterministic : dem::ForceAccumulation::direct;
     dem_ = std::make_unique<dem::DemSimulation>(std::move(particles), materials, settings_.contact, demSettings);
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);
-    wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall());
+    wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall(*fem_));
 
     for (const auto& hex : mesh_.hexes) membraneVolume_ += fem::uniformGradient(fem::gatherNodes(mesh_.nodes, hex)).volume;
     setUpActuation();

@@ -35,9 +35,16 @@ MembraneWall::MembraneWall(const mesh::HexMesh& mesh, const std::vector<std::str
     }
 }
 
-dem::TriangulatedWall MembraneWall::makeWall() const
+dem::TriangulatedWall MembraneWall::makeWall(const fem::ExplicitSolver& fem) const
 {
-    return dem::TriangulatedWall(x_, y_, z_, triangles_, material_);
+    dem::TriangulatedWall wall(x_, y_, z_, triangles_, material_);
+    // The membrane's lumped masses (mass scaling included), for the contacts' reduced mass.
+    const auto m = fem.nodalMasses();
+    std::vector<double> mass;
+    mass.reserve(meshNode_.size());
+    for (const auto n : meshNode_) mass.push_back(m[static_cast<std::size_t>(n)]);
+    wall.setNodeMasses(mass);
+    return wall;
 }
 
 void MembraneWall::updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSolver& fem)
@@ -51,12 +58,6 @@ void MembraneWall::updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSo
     }
     wall.setNodePositions(x_, y_, z_);
     wall.setNodeVelocities(vx_, vy_, vz_);
-    // The membrane's lumped masses (mass scaling included) for the contacts' reduced mass.
-    if (mass_.empty()) {
-        const auto m = fem.nodalMasses();
-        for (const auto n : meshNode_) mass_.push_back(m[static_cast<std::size_t>(n)]);
-    }
-    wall.setNodeMasses(mass_);
 }
 
 void MembraneWall::accumulate(const dem::TriangulatedWall& wall)

@@ -20,8 +20,9 @@ class MembraneWall {
 public:
     MembraneWall(const mesh::HexMesh& mesh, const std::vector<std::string>& faceGroups, int wallMaterial);
 
-    // Builds the wall in the reference configuration (moved later with updateFrom).
-    dem::TriangulatedWall makeWall() const;
+    // Builds the wall in the reference configuration (moved later with updateWall), with the
+    // membrane's lumped nodal masses.
+    dem::TriangulatedWall makeWall(const fem::ExplicitSolver& fem) const;
     // Stage 1 of a coupling cycle: the wall takes the FE surface's positions and velocities.
     void updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSolver& fem);
     // Before each DEM sub-step: add the reactions of the forces that step starts from.
@@ -37,7 +38,6 @@ private:
     std::vector<std::array<int, 3>> triangles_;   // over wall nodes
     std::vector<double> x_, y_, z_, vx_, vy_, vz_;
     std::vector<double> sumFx_, sumFy_, sumFz_;
-    std::vector<double> mass_;                    // lumped FE mass of each wall node, kg
     int steps_ = 0;
     int material_;
 };

@@ -21,8 +21,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <bit>
 #include <span>
 
@@ -125,7 +123,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
         const auto wallContacts = [&](std::size_t i, const RowParticle& a, Vec3& force, Vec3& torque,
                                       WallContactScratch& scratch) {
             const auto respond = [&](const Vec3& normal, double overlap, const Vec3& wallVelocity, int wallMaterial,
-                                     double wallMass, Vec3& shear) {
+                                     double wallMobility, Vec3& shear) {
                 ContactPoint c;
                 c.normal = normal;
                 c.overlap = overlap;
@@ -138,7 +136,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                 c.relativeVelocity = a.velocity - arm * cross(a.angularVelocity, normal) - wallVelocity;
                 c.relativeAngularVelocity = a.angularVelocity;
                 c.effectiveRadius = a.radius;
-                c.effectiveMass = std::isfinite(wallMass) ? a.mass * wallMass / (a.mass + wallMass) : a.mass;
+                c.effectiveMass = a.mass / (1.0 + a.mass * wallMobility);
                 const ContactResponse response =
                     hertzMindlin(damping, tangential, rolling, elasticity_(a.material, wallMaterial), c, shear, dt);
                 force += response.force;
@@ -163,8 +161,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                         continue;
                     }
                     touching |= bit;
-                    respond(plane.normal, a.radius - gap, plane.velocity, plane.material,
-                            std::numeric_limits<double>::infinity(), planeShear_[w][i]);
+                    respond(plane.normal, a.radius - gap, plane.velocity, plane.material, 0.0, planeShear_[w][i]);
                 }
                 planeTouching_[i] = touching;
             }
@@ -172,7 +169,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                 mesh.wall.updateContacts(i, a.position, a.radius, scratch);
                 for (auto& contact : mesh.wall.contactsOf(i))
                     contact.force = respond(contact.normal, contact.overlap, mesh.wall.velocityAt(contact),
-                                            mesh.wall.material(), mesh.wall.massAt(contact), contact.shear);
+                                            mesh.wall.material(), mesh.wall.mobilityAt(contact), contact.shear);
             }
         };
 

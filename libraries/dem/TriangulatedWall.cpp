@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -275,17 +274,20 @@ void TriangulatedWall::updateContacts(std::size_t particle, const Vec3& centre, 
 void TriangulatedWall::setNodeMasses(std::span<const double> mass)
 {
     if (mass.size() != x_.size()) throw std::invalid_argument("TriangulatedWall::setNodeMasses: one mass per node expected");
-    mass_.assign(mass.begin(), mass.end());
+    if (!std::all_of(mass.begin(), mass.end(), [](double m) { return m > 0.0; }))
+        throw std::invalid_argument("TriangulatedWall::setNodeMasses: node masses must be positive");
+    inverseMass_.resize(mass.size());
+    std::transform(mass.begin(), mass.end(), inverseMass_.begin(), [](double m) { return 1.0 / m; });
 }
 
-double TriangulatedWall::massAt(const WallContact& contact) const
+double TriangulatedWall::mobilityAt(const WallContact& contact) const
 {
-    if (mass_.empty()) return std::numeric_limits<double>::infinity();
+    if (inverseMass_.empty()) return 0.0;
     const auto& tri = triangles_[static_cast<std::size_t>(contact.triangle)];
     double mobility = 0.0;
     for (std::size_t k = 0; k < 3; ++k)
-        mobility += contact.weight[k] * contact.weight[k] / mass_[static_cast<std::size_t>(tri[k])];
-    return 1.0 / mobility;
+        mobility += contact.weight[k] * contact.weight[k] * inverseMass_[static_cast<std::size_t>(tri[k])];
+    return mobility;
 }
 
 Vec3 TriangulatedWall::velocityAt(const WallContact& contact) const

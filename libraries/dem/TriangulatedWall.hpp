@@ -65,8 +65,8 @@ public:
     // The coupling moves the surface with these each FE step (sizes must equal nodeCount()).
     void setNodePositions(std::span<const double> x, std::span<const double> y, std::span<const double> z);
     void setNodeVelocities(std::span<const double> vx, std::span<const double> vy, std::span<const double> vz);
-    // Node masses of a deformable wall (the membrane's lumped masses; size nodeCount()). Without
-    // them the wall is infinitely heavy, as a fixed or prescribed wall is.
+    // Node masses of a deformable wall (the membrane's lumped masses; size nodeCount(), each > 0).
+    // Without them the wall is infinitely heavy, as a fixed or prescribed wall is.
     void setNodeMasses(std::span<const double> mass);
     // Prescribed motion: moves every node by its velocity times dt.
     void advance(double dt);
@@ -89,9 +89,10 @@ public:
     [[nodiscard]] std::span<WallContact> contactsOf(std::size_t particle) { return contacts_[particle]; }
     [[nodiscard]] std::span<const WallContact> contactsOf(std::size_t particle) const { return contacts_[particle]; }
     [[nodiscard]] Vec3 velocityAt(const WallContact& contact) const;
-    // The wall's mass as the contact point feels it, 1 / sum(w_k^2 / m_k) over the triangle's
-    // nodes (infinite without node masses): what the contact's reduced mass takes for the wall.
-    [[nodiscard]] double massAt(const WallContact& contact) const;
+    // The wall's mobility at the contact point, sum(w_k^2 / m_k) over the triangle's nodes: one
+    // over the mass the point feels, 0 without node masses. The contact's reduced mass is
+    // m / (1 + m mobility), m for an infinitely heavy wall.
+    [[nodiscard]] double mobilityAt(const WallContact& contact) const;
     // Spreads minus each contact force onto the nodes, in particle order (deterministic).
     void accumulateNodeReactions();
     // Restart: every particle's contacts with their springs (DemState.cpp).
@@ -104,7 +105,7 @@ private:
 
     std::vector<double> x_, y_, z_;
     std::vector<double> vx_, vy_, vz_;
-    std::vector<double> mass_; // empty: infinitely heavy
+    std::vector<double> inverseMass_; // 1 / node mass; empty: infinitely heavy
     std::vector<double> builtX_, builtY_, builtZ_;
     std::vector<double> nodeFx_, nodeFy_, nodeFz_;
     std::vector<std::array<int, 3>> triangles_;

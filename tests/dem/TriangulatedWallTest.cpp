@@ -144,7 +144,7 @@ TEST(TriangulatedWall, NodeReactionsConserveMomentumAndMoment)
 }
 
 // A membrane is not infinitely heavy: with node masses the contact's reduced mass takes the wall's
-// mass at the contact point, 1 / sum(w_k^2 / m_k). Reference: the restitution damping
+// mass at the contact point, 1 / sum(w_k^2 / m_k) (one over its mobility). Reference: the restitution damping
 // coefficient, proportional to sqrt(k m*) (ContactModel.hpp). A sphere at the centroid of one
 // triangle (weights 1/3) whose nodes each weigh the sphere's mass m: wall mass 3 m, m* = 3/4 m, so
 // the damping force is sqrt(3/4) of the fixed wall's; the elastic force is the same. Tolerance
@@ -164,7 +164,7 @@ TEST(TriangulatedWall, NodeMassesEnterTheContactsReducedMass)
             WallContact atCentroid;
             atCentroid.triangle = 0;
             atCentroid.weight = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-            EXPECT_NEAR(triangle.massAt(atCentroid), 3 * mass[0], 1e-12 * mass[0]);
+            EXPECT_NEAR(1.0 / triangle.mobilityAt(atCentroid), 3 * mass[0], 1e-12 * mass[0]);
         }
         sim.addTriangulatedWall(std::move(triangle));
         sim.computeForces();

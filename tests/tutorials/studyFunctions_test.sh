@@ -2,8 +2,12 @@
 # tutorials/studies/StudyFunctions, the option that sets the fill (diameterRatio -fill PHI):
 #   - with studyFillChambers set, -fill 0.5 adds one solidFraction column per chamber to the
 #     sweep table's header and rows, and nothing without -fill;
-#   - a study that names no chamber refuses -fill, and a fraction outside (0, 0.64] is refused,
-#     each with a non-zero exit and a message naming the option.
+#   - -packings 3 names each variant's packings (V, V_p2, V_p3) and gives packing k the
+#     template's seeds (1 and 2 in tutorials/shrinkage/dualChamber) plus 10 (k - 1), in one seed
+#     column per chamber; one packing adds no column;
+#   - a study that names no chamber refuses -fill and -packings, and a fraction outside (0, 0.64]
+#     or a packing count that is not a whole number from 1 to 99 is refused, each with a non-zero
+#     exit and a message naming the option.
 set -o pipefail   # not -u: StudyFunctions reads unset variables such as SOFTGRAIN_TEST
 project="$1"
 . "$project/etc/bashrc"
@@ -20,6 +24,19 @@ studyOptions -study
 [ -z "$(fillHeader)$(fillColumns)" ] || fail "columns without -fill: '$(fillHeader)$(fillColumns)'"
 echo "ok    no -fill: no columns"
 
+template="$project/tutorials/shrinkage/dualChamber"
+studyOptions -study -packings 3
+[ "$(packingNames beta1.5 | tr '\n' ' ')" = "beta1.5 beta1.5_p2 beta1.5_p3 " ] || fail "packingNames: '$(packingNames beta1.5)'"
+[ "$(packingHeader)" = " system/packParticlesDict:chamber1/seed system/packParticlesDict:chamber2/seed" ] ||
+    fail "packingHeader: '$(packingHeader)'"
+[ "$(packingColumns 1 "$template")" = " 1 2" ] || fail "packingColumns 1: '$(packingColumns 1 "$template")'"
+[ "$(packingColumns 3 "$template")" = " 21 22" ] || fail "packingColumns 3: '$(packingColumns 3 "$template")'"
+echo "ok    -packings 3: $(packingNames beta1.5 | tr '\n' ' ')seeds '$(packingColumns 1 "$template")' '$(packingColumns 2 "$template")' '$(packingColumns 3 "$template")'"
+studyOptions -study
+[ "$(packingNames beta1)" = "beta1" ] && [ -z "$(packingHeader)$(packingColumns 1 "$template")" ] ||
+    fail "one packing: '$(packingNames beta1)' '$(packingHeader)$(packingColumns 1 "$template")'"
+echo "ok    one packing: the variant alone, no columns"
+
 refused() { # description, expected text, options...
     local what="$1" text="$2"; shift 2
     local out
@@ -29,6 +46,9 @@ refused() { # description, expected text, options...
 }
 refused "-fill 0.7" "expected a solid fraction in (0, 0.64]" -fill 0.7
 refused "-fill word" "expected a solid fraction in (0, 0.64]" -fill dense
+refused "-packings 0" "expected a whole number of packings from 1 to 99" -packings 0
+refused "-packings 2.5" "expected a whole number of packings from 1 to 99" -packings 2.5
 studyFillChambers=
 refused "-fill in a study without chambers to fill" "-fill: this study keeps the template's fill" -fill 0.5
+refused "-packings in a study without chambers to fill" "-packings: this study keeps the template's packing" -packings 2
 echo "studyFunctions: OK"

@@ -295,12 +295,21 @@ Diagnostics CoupledSolver::diagnostics() const
             const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
             const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
             const double fraction = overlap / std::min(p.radius[i], p.radius[j]);
-            if (fraction > d.largestOverlapFraction) { d.largestOverlapFraction = fraction; d.largestOverlapParticle = i; }
+            if (fraction > d.largestOverlapFraction) {
+                d.largestOverlapFraction = fraction;
+                d.largestOverlapParticle = i;
+                d.largestOverlapPartner = j;
+            }
         }
     const auto& wall = dem_->triangulatedWall(wallIndex_);
     for (std::size_t i = 0; i < p.size(); ++i) {
         for (const auto& c : wall.contactsOf(i))
-            if (c.overlap / p.radius[i] > d.largestOverlapFraction) { d.largestOverlapFraction = c.overlap / p.radius[i]; d.largestOverlapParticle = i; }
+            if (c.overlap / p.radius[i] > d.largestOverlapFraction) {
+                d.largestOverlapFraction = c.overlap / p.radius[i];
+                d.largestOverlapParticle = i;
+                d.largestOverlapPartner.reset();
+                d.largestOverlapPoint = {c.point.x, c.point.y, c.point.z};
+            }
         d.largestParticleSpeed = std::max(d.largestParticleSpeed, std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
     }
     return d;
@@ -361,9 +370,19 @@ void CoupledSolver::checkOverlap(const Diagnostics& d) const
     const auto& p = dem_->particles();
     const auto i = d.largestOverlapParticle;
     char where[256];
-    std::snprintf(where, sizeof where, "particle %zu at (%.4g, %.4g, %.4g) m overlaps by %.3g of its radius at t = %.6g s, above failure/maxOverlapFraction = %.3g",
-                  i, p.x[i], p.y[i], p.z[i], d.largestOverlapFraction, time(), settings_.control.limits.maxOverlapFraction);
-    throw SimulationFailure(std::string(where) + ": contacts too soft for the load (particleStiffnessScaling too small?) or particles tunnelling");
+    std::snprintf(where, sizeof where, "particle %zu (chamber %d, radius %.4g m) at (%.4g, %.4g, %.4g) m overlaps by %.3g of its radius at t = %.6g s, above failure/maxOverlapFraction = %.3g",
+                  i, p.chamber[i], p.radius[i], p.x[i], p.y[i], p.z[i], d.largestOverlapFraction, time(), settings_.control.limits.maxOverlapFraction);
+    // Against what: a pair pressed together, or a particle pressed into (or through) the membrane.
+    char with[192];
+    if (d.largestOverlapPartner) {
+        const auto j = *d.largestOverlapPartner;
+        std::snprintf(with, sizeof with, ", pressed against particle %zu (chamber %d, radius %.4g m) at (%.4g, %.4g, %.4g) m",
+                      j, p.chamber[j], p.radius[j], p.x[j], p.y[j], p.z[j]);
+    } else {
+        const auto& q = d.largestOverlapPoint;
+        std::snprintf(with, sizeof with, ", pressed into the membrane at (%.4g, %.4g, %.4g) m", q.x(), q.y(), q.z());
+    }
+    throw SimulationFailure(std::string(where) + with + ": contacts too soft for the load (particleStiffnessScaling too small?) or particles tunnelling");
 }
 
 void CoupledSolver::checkHourglass(const Diagnostics& d) const

@@ -42,6 +42,8 @@ struct Diagnostics {
     }
     double largestOverlapFraction = 0;   // overlap / radius, particle pairs and membrane contacts
     std::size_t largestOverlapParticle = 0;
+    std::optional<std::size_t> largestOverlapPartner; // the other particle; none: the membrane
+    Eigen::Vector3d largestOverlapPoint = Eigen::Vector3d::Zero(); // on the membrane, if there
     double largestParticleSpeed = 0;
     std::size_t particleContacts = 0;
     double kineticToInternal() const

@@ -152,7 +152,9 @@ public:
     // The energy the one-point element's hourglass modes would store under the physical
     // stabilisation (stiffness, coefficient 1), whatever control the run uses: with physical
     // control it is the stored hourglass energy; with weak or no control it measures how far the
-    // zero-energy modes have grown unresisted. 0 for the 2x2x2 formulations. One element sweep.
+    // zero-energy modes have grown unresisted. 0 for the 2x2x2 formulations. At t_n, the
+    // configuration of energy() (the last force evaluation), not at the positions of t_(n+1)
+    // that a step leaves. One element sweep (none with physical control).
     double physicalHourglassEnergy() const;
 
     SolverState saveState() const { return state_; }

@@ -239,6 +239,33 @@ TEST(StabilityDetection, SoftParticlesOverlappingTooDeeplyAreDetected)
     EXPECT_GT(soft.hertz, 0.5);
     EXPECT_NE(soft.failure->find("maxOverlapFraction"), std::string::npos) << *soft.failure;
     EXPECT_NE(soft.failure->find("particleStiffnessScaling"), std::string::npos) << *soft.failure;
+    // Which contact: the other particle of the pair.
+    EXPECT_NE(soft.failure->find("pressed against particle"), std::string::npos) << *soft.failure;
+}
+
+// The same stop for a particle driven into the membrane: a sphere of 2 mm at 10 m/s onto the soft
+// plate, particle stiffness x1e-4 (Hertz's elastic estimate of its indentation, the membrane's
+// own give left out: 1.7 radii; at 5 m/s, 0.98, it reached 0.42 as the plate gave way). The
+// message names the membrane and the place on it, not a particle: what tells a particle pressed
+// into the wall (or through it) from a jammed pair. (The hourglass check must stay quiet on
+// this sudden point load under physical control: it compares both energies at t_n.)
+TEST(StabilityDetection, ParticlePressedIntoTheMembraneIsNamed)
+{
+    auto s = plateSettings();
+    s.control.quasiStatic.particleStiffnessScaling = 1e-4;
+    s.control.timeStep.subCycles = 1;
+    s.membrane.hourglass.coefficient = 1.0;   // physical control, as the tutorials (a point load)
+    const double r = 0.002;
+    dem::ParticleData particles;
+    particles.addSphere({0.0005, 0.0005, 0.004 + r + 1e-4}, r, 0, kPmma, 1, {0, 0, -10.0});
+    coupling::CoupledSolver solver(s, plate(), particles);
+    const auto failure = runChecked(solver, static_cast<int>(std::ceil(0.004 / solver.timeSteps().fem)));
+    ASSERT_TRUE(failure) << "a particle at 5 m/s into the plate with stiffness x1e-4 was not stopped";
+    std::printf("into the membrane: %s\n", failure->c_str());
+    EXPECT_NE(failure->find("maxOverlapFraction"), std::string::npos) << *failure;
+    EXPECT_NE(failure->find("pressed into the membrane at ("), std::string::npos) << *failure;
+    EXPECT_EQ(failure->find("pressed against particle"), std::string::npos) << *failure;
+    EXPECT_EQ(failure->find("hourglass"), std::string::npos) << *failure;
 }
 
 // (f) Hourglass control off. A point load on the middle node of the plate's top face: with the

@@ -23,8 +23,6 @@ double ExplicitSolver::physicalHourglassEnergy() const
     double energy = 0;
     for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
         const mesh::Hex& hex = mesh_.hexes[e];
-        // The element data at physical stiffness: the run's own when it uses it, else rebuilt
-        // from the reference mesh (this runs at health checks only, not every step).
         // The element data at physical stiffness, rebuilt from the reference mesh (this runs at
         // health checks only, not every step).
         const OnePointElement el = makeOnePointElement(gatherNodes(mesh_.nodes, hex), moduli_, elementDensity_[e], reference);

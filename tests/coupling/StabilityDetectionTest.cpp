@@ -253,14 +253,13 @@ TEST(StabilityDetection, ParticlePressedIntoTheMembraneIsNamed)
 {
     auto s = plateSettings();
     s.control.quasiStatic.particleStiffnessScaling = 1e-4;
-    s.control.timeStep.subCycles = 1;
-    s.membrane.hourglass.coefficient = 1.0;   // physical control, as the tutorials (a point load)
+    s.control.timeStep.subCycles = 1;   // (hourglass control: the default, physical stiffness)
     const double r = 0.002;
     dem::ParticleData particles;
     particles.addSphere({0.0005, 0.0005, 0.004 + r + 1e-4}, r, 0, kPmma, 1, {0, 0, -10.0});
     coupling::CoupledSolver solver(s, plate(), particles);
     const auto failure = runChecked(solver, static_cast<int>(std::ceil(0.004 / solver.timeSteps().fem)));
-    ASSERT_TRUE(failure) << "a particle at 5 m/s into the plate with stiffness x1e-4 was not stopped";
+    ASSERT_TRUE(failure) << "a particle at 10 m/s into the plate with stiffness x1e-4 was not stopped";
     std::printf("into the membrane: %s\n", failure->c_str());
     EXPECT_NE(failure->find("maxOverlapFraction"), std::string::npos) << *failure;
     EXPECT_NE(failure->find("pressed into the membrane at ("), std::string::npos) << *failure;

@@ -31,6 +31,7 @@ TriangulatedWall::TriangulatedWall(std::vector<double> nodeX, std::vector<double
     builtX_ = x_;
     builtY_ = y_;
     builtZ_ = z_;
+    refreshPlanes();
 
     // Unique edges: sort (lower node, upper node, triangle, local edge) and number the runs.
     struct EdgeUse {
@@ -64,6 +65,30 @@ void TriangulatedWall::setNodePositions(std::span<const double> x, std::span<con
     std::copy(x.begin(), x.end(), x_.begin());
     std::copy(y.begin(), y.end(), y_.begin());
     std::copy(z.begin(), z.end(), z_.begin());
+    refreshPlanes();
+}
+
+void TriangulatedWall::refreshPlanes()
+{
+    planes_.resize(triangles_.size());
+    for (std::size_t t = 0; t < triangles_.size(); ++t) {
+        const auto& tri = triangles_[t];
+        const Vec3 a = node(static_cast<std::size_t>(tri[0])), b = node(static_cast<std::size_t>(tri[1])),
+                   c = node(static_cast<std::size_t>(tri[2]));
+        const Vec3 faceNormal = cross(b - a, c - a);
+        const double twiceArea = norm(faceNormal);
+        TrianglePlane& plane = planes_[t];
+        plane.normal = twiceArea > 0.0 ? (1.0 / twiceArea) * faceNormal : Vec3{};
+        plane.offset = dot(plane.normal, a);
+    }
+    copyCandidatePlanes();
+}
+
+void TriangulatedWall::copyCandidatePlanes()
+{
+    candidatePlane_.resize(candidateTriangle_.size());
+    for (std::size_t k = 0; k < candidateTriangle_.size(); ++k)
+        candidatePlane_[k] = planes_[static_cast<std::size_t>(candidateTriangle_[k])];
 }
 
 void TriangulatedWall::setNodeVelocities(std::span<const double> vx, std::span<const double> vy,
@@ -84,6 +109,7 @@ void TriangulatedWall::advance(double dt)
         y_[n] += dt * vy_[n];
         z_[n] += dt * vz_[n];
     }
+    refreshPlanes();
 }
 
 Vec3 TriangulatedWall::totalNodeForce() const
@@ -141,6 +167,7 @@ void TriangulatedWall::rebuildCandidates(const ParticleData& particles, const Ce
     std::vector<std::size_t> fill(candidateStart_.begin(), candidateStart_.end() - 1);
     for (const auto& pair : pairs)
         candidateTriangle_[fill[static_cast<std::size_t>(pair[0])]++] = pair[1];
+    copyCandidatePlanes();
 
     builtX_ = x_;
     builtY_ = y_;
@@ -192,10 +219,22 @@ bool TriangulatedWall::vertexOnKeptFeature(int node, std::span<const WallContact
 void TriangulatedWall::updateContacts(std::size_t particle, const Vec3& centre, double radius,
                                       WallContactScratch& scratch)
 {
+    auto& kept = contacts_[particle];
+    const std::size_t firstCandidate = candidateStart_[particle], endCandidate = candidateStart_[particle + 1];
+    // Most particles are away from the wall: nothing to find and no spring to hand on.
+    if (firstCandidate == endCandidate && kept.empty())
+        return;
+    // A candidate whose plane is farther than the radius cannot touch (the distance to a triangle
+    // is at least that to its plane). The margin, 1e-9 of the radius, is far above the round-off
+    // of either distance, so that exactly the contacts of the closest-point test are found.
+    const double planeReach = radius * (1.0 + 1e-9);
     auto& found = scratch.found;
     found.clear();
-    for (std::size_t k = candidateStart_[particle]; k < candidateStart_[particle + 1]; ++k) {
+    for (std::size_t k = firstCandidate; k < endCandidate; ++k) {
         const int t = candidateTriangle_[k];
+        const TrianglePlane& plane = candidatePlane_[k];
+        if (std::abs(dot(plane.normal, centre) - plane.offset) >= planeReach)
+            continue;
         const auto& tri = triangles_[static_cast<std::size_t>(t)];
         const Vec3 a = node(static_cast<std::size_t>(tri[0])), b = node(static_cast<std::size_t>(tri[1])),
                    c = node(static_cast<std::size_t>(tri[2]));
@@ -209,8 +248,7 @@ void TriangulatedWall::updateContacts(std::size_t particle, const Vec3& centre, 
         if (distance > 0.0) {
             normal = (1.0 / distance) * gap;
         } else { // centre exactly on the surface: fall back to the face normal
-            const Vec3 faceNormal = cross(b - a, c - a);
-            normal = (1.0 / norm(faceNormal)) * faceNormal;
+            normal = plane.normal;
         }
         WallContact contact;
         contact.feature = featureOf(t, static_cast<int>(closest.region));
@@ -224,7 +262,6 @@ void TriangulatedWall::updateContacts(std::size_t particle, const Vec3& centre, 
 
     auto& previous = scratch.previous;
     previous.clear();
-    auto& kept = contacts_[particle];
     previous.swap(kept);
     for (const auto kind : {WallFeature::Kind::face, WallFeature::Kind::edge, WallFeature::Kind::vertex})
         for (const auto& c : found) {

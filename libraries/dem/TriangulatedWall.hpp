@@ -42,6 +42,17 @@ struct WallContact {
     Vec3 force;                              // force on the particle from the last evaluation
 };
 
+// A triangle's plane, refreshed whenever the nodes move (the membrane's once per FE step, read
+// by every DEM sub-step in between): the contact search skips the closest-point test of a
+// candidate whose plane is out of reach. Each candidate carries a copy of its triangle's plane,
+// so that the sub-steps read the planes in order instead of gathering them from the whole wall
+// (the gather is then once per move); the corners come from the node arrays only for the
+// candidates that pass.
+struct alignas(32) TrianglePlane {
+    Vec3 normal;         // unit, (b - a) x (c - a); zero for a degenerate triangle
+    double offset = 0.0; // dot(normal, a)
+};
+
 // Per-thread work space for TriangulatedWall::updateContacts (no allocation in steady state).
 struct WallContactScratch {
     std::vector<WallContact> found;
@@ -102,6 +113,8 @@ private:
     [[nodiscard]] WallFeature featureOf(int triangle, int regionIndex) const;
     [[nodiscard]] bool edgeBoundsFaceContact(int edge, std::span<const WallContact> kept) const;
     [[nodiscard]] bool vertexOnKeptFeature(int node, std::span<const WallContact> kept) const;
+    void refreshPlanes();
+    void copyCandidatePlanes();
 
     std::vector<double> x_, y_, z_;
     std::vector<double> vx_, vy_, vz_;
@@ -111,9 +124,11 @@ private:
     std::vector<std::array<int, 3>> triangles_;
     std::vector<std::array<int, 3>> triangleEdges_; // edges AB, BC, CA of each triangle
     std::vector<std::array<int, 2>> edgeNodes_;
+    std::vector<TrianglePlane> planes_; // of the current node positions
     int material_;
     std::vector<std::size_t> candidateStart_;
     std::vector<int> candidateTriangle_;
+    std::vector<TrianglePlane> candidatePlane_; // planes_ of candidateTriangle_
     std::vector<std::vector<WallContact>> contacts_;
 };
 

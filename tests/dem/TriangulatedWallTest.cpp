@@ -175,5 +175,47 @@ TEST(TriangulatedWall, NodeMassesEnterTheContactsReducedMass)
     EXPECT_NEAR((membrane - elastic) / (fixedWall - elastic), std::sqrt(0.75), 1e-9);
 }
 
+// The contact search rejects a candidate triangle by its plane, a copy made whenever the nodes
+// move. A wall moved onto a resting sphere, by less than half the skin (so that the candidates are
+// not rebuilt), must touch it at once, whether moved by its node velocities (advance) or by new
+// node positions (setNodePositions, the membrane's way); moved away, it must let go. Reference:
+// the Hertz force of the overlap the move makes, 1e-9 relative (round-off); none without overlap.
+TEST(TriangulatedWall, WallMovedOntoASphereTouchesItWithoutACandidateRebuild)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    const double L = 5.0 * radius, skin = 0.1 * radius, gap = 0.1 * skin, lift = 0.3 * skin, dt = 1e-3;
+    ParticleData particles;
+    particles.addSphere({0.3 * L, 0.2 * L, radius + gap}, radius, 0, materials, 0, {});
+    DemSimulation sim(particles, materials, test::frictionlessHertz(1.0), {1e-7, skin, {}});
+    auto& wall = sim.triangulatedWall(sim.addTriangulatedWall(twoSquares(L)));
+    const std::size_t n = wall.nodeCount();
+    const auto expectTouching = [&](bool touching, const char* after) {
+        sim.computeForces();
+        ASSERT_EQ(wall.contactsOf(0).size(), touching ? 1u : 0u) << after;
+        if (touching)
+            EXPECT_NEAR(sim.particles().fz[0] / hertzForce(lift - gap), 1.0, 1e-9) << after;
+        else
+            EXPECT_EQ(sim.particles().fz[0], 0.0) << after;
+    };
+    expectTouching(false, "at the start");
+
+    const std::vector<double> still(n, 0.0), up(n, lift / dt);
+    wall.setNodeVelocities(still, still, up);
+    wall.advance(dt);
+    expectTouching(true, "after advance moved the wall up onto the sphere");
+
+    std::vector<double> x(n), y(n), z(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+        x[k] = wall.node(k).x;
+        y[k] = wall.node(k).y;
+    }
+    wall.setNodeVelocities(still, still, still);
+    wall.setNodePositions(x, y, z);
+    expectTouching(false, "after setNodePositions moved the wall back down");
+    std::fill(z.begin(), z.end(), lift);
+    wall.setNodePositions(x, y, z);
+    expectTouching(true, "after setNodePositions moved the wall up onto the sphere");
+}
+
 } // namespace
 } // namespace softgrain::dem

@@ -260,9 +260,11 @@ void TriangulatedWall::updateContacts(std::size_t particle, const Vec3& centre, 
         found.push_back(contact);
     }
 
+    // Copied, not swapped: each particle keeps its own buffer, so that a particle in contact does
+    // not inherit the empty buffer of one that had none and allocate again.
     auto& previous = scratch.previous;
-    previous.clear();
-    previous.swap(kept);
+    previous.assign(kept.begin(), kept.end());
+    kept.clear();
     for (const auto kind : {WallFeature::Kind::face, WallFeature::Kind::edge, WallFeature::Kind::vertex})
         for (const auto& c : found) {
             if (c.feature.kind != kind)

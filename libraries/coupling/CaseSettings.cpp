@@ -61,6 +61,7 @@ ControlSettings readControl(const Dictionary& d)
         c.limits.maxOverlapFraction = f.found("maxOverlapFraction") ? f.getInRange("maxOverlapFraction", 0, 1, true) : c.limits.maxOverlapFraction;
         c.limits.energyBalanceTolerance = f.found("energyBalanceTolerance") ? f.getInRange("energyBalanceTolerance", 0, 1, true) : c.limits.energyBalanceTolerance;
         c.limits.minTimeStepFraction = f.found("minTimeStepFraction") ? f.getInRange("minTimeStepFraction", 0, 1, true) : c.limits.minTimeStepFraction;
+        c.limits.minVolumeFraction = f.found("minVolumeFraction") ? f.getInRange("minVolumeFraction", 0, 1, true) : c.limits.minVolumeFraction;
         c.limits.maxHourglassFraction = f.found("maxHourglassFraction") ? f.getInRange("maxHourglassFraction", 0, 1, true) : c.limits.maxHourglassFraction;
         c.limits.maxKineticToInternal = f.getOrDefault<double>("maxKineticToInternal", c.limits.maxKineticToInternal);
         if (c.limits.maxKineticToInternal < 0) throw f.error("maxKineticToInternal", "expected a ratio >= 0 (0: not checked)");

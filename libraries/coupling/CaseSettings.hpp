@@ -59,6 +59,13 @@ struct FailureLimits {
     // crawl on at ever smaller steps. (Energy growth of the membrane is caught by its own energy
     // balance check, fem InstabilityError.)
     double minTimeStepFraction = 1e-3;
+    // An element compressed below this fraction of its stress-free volume (det Fe, fem
+    // smallestStressFreeVolumeRatio): the membrane is collapsing. Checked every cycle, because a
+    // collapse runs from a thinning cell to an inverted one within a few cycles; and needed beside
+    // the step, because the stable step of a thinning cell falls only as the square root of its
+    // thickness (its mass stays). A membrane that carries its load stays near 1 (0.88 and above in
+    // the default case).
+    double minVolumeFraction = 0.05;
     // Hourglass modes of the one-point membrane element holding more than this fraction of its
     // strain energy, measured at physical stabilisation (fem physicalHourglassEnergy): the
     // zero-energy modes have grown (control off or too weak). 1 switches the check off. With

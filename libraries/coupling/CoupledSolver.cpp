@@ -269,6 +269,9 @@ void CoupledSolver::advanceCycle(double femStep)
     membraneWall_->applyTo(*fem_);
     // 4. One FEM step.
     fem_->step(femStep);
+    // Every cycle, not with the other health checks: a collapsing cell inverts within a few
+    // cycles, and the check reads only the step's own element results.
+    checkCollapse();
 }
 
 Diagnostics CoupledSolver::diagnostics() const
@@ -383,6 +386,18 @@ void CoupledSolver::checkOverlap(const Diagnostics& d) const
         std::snprintf(with, sizeof with, ", pressed into the membrane at (%.4g, %.4g, %.4g) m", q.x(), q.y(), q.z());
     }
     throw SimulationFailure(std::string(where) + with + ": contacts too soft for the load (particleStiffnessScaling too small?) or particles tunnelling");
+}
+
+void CoupledSolver::checkCollapse() const
+{
+    const double limit = settings_.control.limits.minVolumeFraction;
+    const double left = fem_->smallestStressFreeVolumeRatio();
+    if (left >= limit) return;
+    std::ostringstream msg;
+    msg << "the membrane collapsed at t = " << time() << " s: an element is compressed to " << left << " of its stress-free volume, below failure/minVolumeFraction "
+        << limit << " (" << describeWorstElement() << "). Likely causes: a St Venant-Kirchhoff membrane compressed beyond its limit (use neoHookean), "
+           "an actuation strain or pressure too large for the membrane, or a run that is not quasi-static";
+    throw SimulationFailure(msg.str());
 }
 
 void CoupledSolver::checkHourglass(const Diagnostics& d) const

@@ -65,10 +65,8 @@ public:
     bool updateTimeSteps();
     // Whether updateTimeSteps is due after this cycle: every 10 cycles (the estimate is a pass
     // over every element), every cycle once the step has fallen below a tenth of its first
-    // value. Why: a collapsing element thins within a few cycles (a St Venant-Kirchhoff plate
-    // pressed beyond its compressive limit went from 0.014 of its first step to inverted within
-    // ten cycles); checked every cycle, the collapse is stopped as such (failure/
-    // minTimeStepFraction) instead of surfacing as an inverted element blamed on the step.
+    // value, where a collapsing element thins within a few cycles. (The collapse itself is
+    // caught by the cells' volume, checkCollapse, after every cycle.)
     bool timeStepCheckDue() const { return cycles() % (steps_.fem < 0.1 * steps_.femCritical ? 1 : 10) == 0; }
     // Restart: the steps in use when the state was written (they may have been shortened).
     void restoreTimeSteps(double demStep, double femStep);
@@ -83,6 +81,9 @@ public:
     void checkFinite() const;
     // The largest overlap above failure/maxOverlapFraction (contacts too soft, or tunnelling).
     void checkOverlap(const Diagnostics& d) const;
+    // A membrane element compressed below failure/minVolumeFraction of its stress-free volume
+    // (run by advanceCycle after every FEM step).
+    void checkCollapse() const;
     // The membrane's hourglass modes above failure/maxHourglassFraction of its strain energy.
     void checkHourglass(const Diagnostics& d) const;
     // Kinetic over stored energy above failure/maxKineticToInternal after the actuation.

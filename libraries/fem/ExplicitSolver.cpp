@@ -38,6 +38,7 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
 
     colours_ = colourElements(mesh_.hexes, nNodes);
     elementDensity_.assign(nElements, options_.density);
+    referenceVolume_.assign(nElements, 0.0);
     mass_.assign(nNodes, 0.0);
 
     const double pWave = moduli_.pWave();
@@ -52,6 +53,7 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
             throw std::invalid_argument(msg.str());
         }
         totalVolume += ug.volume;
+        referenceVolume_[e] = ug.volume;
         // Mass scaling: raise the density of elements whose critical step is below the target.
         if (options_.massScalingTargetStep > 0) {
             // The per-element estimate (not the power-iteration limit: this runs before any step).

@@ -127,7 +127,8 @@ public:
     double totalMass() const;
 
     // Per-element estimate min_e L_e / c_d on the current configuration, L_e = V / A_max and c_d the
-    // dilatational wave speed of the (mass-scaled) element. Cheap, but not a bound: on a test beam
+    // dilatational wave speed of the (mass-scaled) element at its current density (its mass over
+    // its current volume). Cheap, but not a bound: on a test beam
     // the exact limit is 5% below it at nu = 0.3 and 17% below at nu = 0.49 (docs/validation-fem.md).
     double elementTimeStepEstimate() const;
     // The element whose volume has shrunk most against its volume in the mesh (negative once it
@@ -139,13 +140,19 @@ public:
         std::array<Eigen::Vector3d, 8> nodes{};               // where its nodes are now
     };
     ElementHealth mostCompressedElement() const;
+    // The smallest det Fe = det F / (1 + eps)^3 over the elements at the last step: the volume an
+    // element has left against its stress-free (eigenstrain-shrunk) volume, read from the step's
+    // own element results (no extra pass). A membrane that carries its load keeps it near 1 (0.88
+    // to 1.18 in the default case at eps = -0.3); one that collapses drives it towards 0.
+    double smallestStressFreeVolumeRatio() const;
     // The exact limit 2/omega_max of the linearised system at the current configuration, by power
     // iteration on M^-1 K (each iteration two force evaluations; converges from above, within 1%
     // in 30 iterations on the test meshes).
     double criticalTimeStepByPowerIteration(int iterations = 50) const;
-    // The estimated critical step: the power-iteration limit, computed once (at the first call after
-    // the boundary conditions are set), scaled by how the per-element estimate has changed since,
-    // so that it follows the deformation at the cost of one element sweep.
+    // The estimated critical step: the power-iteration limit, computed at the first call after the
+    // boundary conditions are set and again whenever the per-element estimate has moved by more than
+    // a tenth since, scaled by how that estimate has changed in between, so that it follows the
+    // deformation at the cost of one element sweep per call and a power iteration per 10 % change.
     double criticalTimeStep() const;
     double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStep(); }
 
@@ -212,7 +219,8 @@ private:
     std::vector<std::vector<std::int32_t>> colours_;
     std::vector<OnePointElement> onePoint_;
     std::vector<FullElement> full_;
-    std::vector<double> elementDensity_;   // after mass scaling
+    std::vector<double> elementDensity_;   // after mass scaling, in the reference configuration
+    std::vector<double> referenceVolume_;  // per element, for its current density
     std::vector<double> mass_;             // lumped nodal mass (rigid-body nodes: their share)
     double addedMass_ = 0;
 

@@ -28,7 +28,12 @@ double ExplicitSolver::elementTimeStepEstimate() const
         const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
         const double volume = uniformGradient(xe).volume;
         const double length = volume / largestFaceArea(xe);
-        smallest = std::min(smallest, length / std::sqrt(pWave / elementDensity_[e]));
+        // The wave speed at the current density: the element keeps its mass as its volume
+        // changes. With the reference density, a membrane shrunk by eps = -0.3 had its step
+        // estimated at 0.7 of the start where the exact limit is 1/sqrt(0.7) of it, 1.7x too short;
+        // an expanded one was estimated too long.
+        const double currentDensity = elementDensity_[e] * referenceVolume_[e] / volume;
+        smallest = std::min(smallest, length / std::sqrt(pWave / currentDensity));
     }
     return smallest;
 }
@@ -39,21 +44,35 @@ ExplicitSolver::ElementHealth ExplicitSolver::mostCompressedElement() const
     worst.volumeRatio = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
         const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
-        const Matrix38 Xe = gatherNodes(mesh_.nodes, mesh_.hexes[e]);
-        const double ratio = uniformGradient(xe).volume / uniformGradient(Xe).volume;
+        const double ratio = uniformGradient(xe).volume / referenceVolume_[e];
         if (ratio >= worst.volumeRatio) continue;
         worst.element = e;
         worst.volumeRatio = ratio;
-        worst.meshCentre = Xe.rowwise().mean();
+        worst.meshCentre = gatherNodes(mesh_.nodes, mesh_.hexes[e]).rowwise().mean();
         for (int k = 0; k < 8; ++k) worst.nodes[k] = xe.col(k);
     }
     return worst;
 }
 
+double ExplicitSolver::smallestStressFreeVolumeRatio() const
+{
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < results_.minJacobian.size(); ++e) {
+        const double stretch = 1.0 + elementEigenstrain_[e];
+        smallest = std::min(smallest, results_.minJacobian[e] / (stretch * stretch * stretch));
+    }
+    return smallest;
+}
+
 double ExplicitSolver::criticalTimeStep() const
 {
     const double elementEstimate = elementTimeStepEstimate();
-    if (calibratedCriticalStep_ == 0) {
+    // Calibrated again once the estimate has moved by a tenth either way: the estimate knows the
+    // cells' shapes and masses but not how the material's tangent has changed (a St Venant-
+    // Kirchhoff cube pulled to twice its length stiffens while its cells' density rises, and the
+    // scaled estimate would come out above the exact limit).
+    const bool moved = calibratedCriticalStep_ > 0 && std::abs(elementEstimate / calibrationElementEstimate_ - 1) > 0.1;
+    if (calibratedCriticalStep_ == 0 || moved) {
         calibratedCriticalStep_ = criticalTimeStepByPowerIteration();
         calibrationElementEstimate_ = elementEstimate;
     }

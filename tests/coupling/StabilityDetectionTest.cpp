@@ -296,13 +296,14 @@ TEST(StabilityDetection, HourglassModesWithControlOffAreDetected)
 // (g) A collapsing membrane. The plate's top face pressed by a uniform pressure ramped to 40 % of
 // the membrane's Young's modulus over 5 ms. St Venant-Kirchhoff's compressive stress peaks at a
 // stretch of 1/sqrt(3) (about 0.19 E in uniaxial compression) and falls beyond it, so no stress
-// can carry that pressure: the cells thin towards zero thickness, the stable step (cell length
-// over wave speed) with them, and the run stops when the step falls below
-// failure/minTimeStepFraction of its first value, saying so and naming the likely causes (the
-// step re-estimated as demFemSolver does it, CoupledSolver::timeStepCheckDue: every 10 cycles,
-// the step then fell to 0.014 of its first and the element inverted before the next check). The
-// control, the same plate as neo-Hookean (its stress grows without bound in compression), carries
-// the pressure and runs the same 20 ms clean.
+// can carry that pressure: the cells thin towards zero thickness and the run stops when one is
+// compressed below failure/minVolumeFraction (0.05) of its stress-free volume, saying so and
+// naming the likely causes (CoupledSolver::checkCollapse, after every cycle). Why not the stable
+// step: the cell keeps its mass as it thins, so its step falls only as the square root of its
+// thickness; checked every 10 cycles (as demFemSolver does, timeStepCheckDue) it was still 0.22
+// of its first value when an element inverted, reported as an unstable step: the wrong cause.
+// The control, the same plate as neo-Hookean (its stress grows without bound in compression),
+// carries the pressure and runs the same 20 ms clean.
 std::optional<std::string> pressedPlate(const std::string& model)
 {
     auto s = plateSettings();
@@ -329,11 +330,11 @@ std::optional<std::string> pressedPlate(const std::string& model)
 TEST(StabilityDetection, CollapsingMembraneIsStopped)
 {
     expectCleanControlAndNamedFailure(pressedPlate("neoHookean"), pressedPlate("stVenantKirchhoff"), "St Venant-Kirchhoff plate at 0.4 E",
-                                      {"collapsed", "minTimeStepFraction", "St Venant-Kirchhoff"});
+                                      {"collapsed", "minVolumeFraction", "St Venant-Kirchhoff"});
 }
 
-// The collapse message points at the element: with the stable step at 0.00093 of its first value
-// the most compressed element must be nearly flat, below 1 % of its volume in the mesh.
+// The collapse message points at the element: the most compressed one must be the one that
+// crossed failure/minVolumeFraction (0.05), below 5 % of its volume in the mesh (no eigenstrain here).
 TEST(StabilityDetection, CollapseNamesTheMostCompressedElement)
 {
     const auto failure = pressedPlate("stVenantKirchhoff");
@@ -343,7 +344,7 @@ TEST(StabilityDetection, CollapseNamesTheMostCompressedElement)
     const auto open = failure->rfind(", at ", at);
     ASSERT_NE(open, std::string::npos) << *failure;
     const double ratio = std::stod(failure->substr(open + 5, at - open - 5));
-    EXPECT_LT(ratio, 0.01) << *failure;
+    EXPECT_LT(ratio, 0.05) << *failure;
     EXPECT_NE(failure->find("(element "), std::string::npos) << *failure;
 }
 

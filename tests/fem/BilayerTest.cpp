@@ -21,13 +21,7 @@ TEST(Eigenstrain, FreeShrinkageIsStressFree)
     SolverOptions options;
     options.adaptiveDamping = true;
     ExplicitSolver solver(block, NeoHookean::fromShearAndPoisson(4.81e4, 0.48), options);
-    // Remove rigid motion only: symmetry planes through one corner.
-    solver.fixNodes(block.nodesOf("xmin"), {true, false, false});
-    solver.fixNodes(block.nodesOf("ymin"), {false, true, false});
-    solver.fixNodes(block.nodesOf("zmin"), {false, false, true});
-    std::vector<std::int32_t> all(block.hexes.size());
-    for (std::size_t e = 0; e < all.size(); ++e) all[e] = std::int32_t(e);
-    solver.addEigenstrain(all, paperShrinkage(0.05));
+    testing::holdBySymmetryPlanesAndSwell(solver, block, paperShrinkage(0.05));
     const double dt = solver.stableTimeStep();
     while (solver.time() < 0.2) solver.step(std::min(dt, solver.stableTimeStep()));
     for (std::size_t n = 0; n < block.nodes.size(); ++n) {

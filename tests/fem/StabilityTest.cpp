@@ -109,6 +109,42 @@ TEST(Stability, ElementEstimateAgainstExactLimit)
     EXPECT_LT(ratio, 1.3);
 }
 
+// The critical step must follow an eigenstrain that shrinks or swells the whole mesh. A free
+// block swollen by F_theta = (1 + eps) I keeps its mass and, stress-free, its material: its
+// stiffness K scales by (1 + eps) (P = (1 + eps)^2 P(Fe), Fe = I), so the exact limit
+// 2 / omega_max scales by 1 / sqrt(1 + eps) (1.195 at eps = -0.3, 0.877 at +0.3).
+// Reference: the power-iteration limit of the deformed block (and that theory, 1%).
+// Tolerances: the per-element estimate changes by the same factor as that limit, within 3%
+// (with the reference density in it, it fell to 0.7 at -0.3 where the limit rose 1.195x: 1.7x
+// too many steps, and rose 1.3x at +0.3 where the limit fell: unstable); criticalTimeStep()
+// within 3% of the limit.
+class StepUnderEigenstrain : public ::testing::TestWithParam<double> {};
+
+TEST_P(StepUnderEigenstrain, CriticalStepFollowsTheFreeSwelling)
+{
+    const double eps = GetParam();
+    const mesh::HexMesh block = mesh::boxMesh({0, 0, 0}, {0.02, 0.01, 0.005}, {4, 2, 2});
+    SolverOptions options;
+    options.density = 1000;
+    options.adaptiveDamping = true;
+    ExplicitSolver solver(block, NeoHookean::fromShearAndPoisson(4.81e4, 0.45), options);
+    testing::holdBySymmetryPlanesAndSwell(solver, block, EigenstrainHistory{rampLawByName("smoothStep"), eps, 0.0, 0.05});
+    const double estimateAtStart = solver.elementTimeStepEstimate();
+    const double exactAtStart = solver.criticalTimeStepByPowerIteration(300);
+    while (solver.time() < 0.2) solver.step(solver.stableTimeStep());
+    ASSERT_NEAR(solver.positions()[block.nodes.size() - 1].x(), (1 + eps) * 0.02, 1e-6 * 0.02); // swollen, at rest
+    const double exact = solver.criticalTimeStepByPowerIteration(300);
+    EXPECT_NEAR(exact / exactAtStart, 1 / std::sqrt(1 + eps), 0.01 / std::sqrt(1 + eps));
+    const double estimateChange = solver.elementTimeStepEstimate() / estimateAtStart;
+    EXPECT_NEAR(estimateChange, exact / exactAtStart, 0.03 * exact / exactAtStart);
+    EXPECT_NEAR(solver.criticalTimeStep() / exact, 1.0, 0.03);
+    RecordProperty("elementEstimateChange", std::to_string(estimateChange));
+    RecordProperty("exactChange", std::to_string(exact / exactAtStart));
+}
+
+INSTANTIATE_TEST_SUITE_P(ShrunkAndSwollen, StepUnderEigenstrain, ::testing::Values(-0.3, 0.3),
+                         [](const auto& info) { return info.param < 0 ? std::string("shrunk") : std::string("swollen"); });
+
 TEST(Stability, InvertedElementIsReported)
 {
     const mesh::HexMesh cube = mesh::boxMesh({0, 0, 0}, {0.01, 0.01, 0.01}, {1, 1, 1});

@@ -38,4 +38,17 @@ inline std::vector<std::int32_t> boxNodesAtI(std::array<int, 3> cells, int i)
     return nodes;
 }
 
+// A box whose rigid motion is removed by symmetry planes through its corner only (xmin, ymin,
+// zmin held in their normal direction), so that it can swell or shrink freely; an eigenstrain
+// history on every element.
+inline void holdBySymmetryPlanesAndSwell(ExplicitSolver& solver, const mesh::HexMesh& box, const EigenstrainHistory& history)
+{
+    solver.fixNodes(box.nodesOf("xmin"), {true, false, false});
+    solver.fixNodes(box.nodesOf("ymin"), {false, true, false});
+    solver.fixNodes(box.nodesOf("zmin"), {false, false, true});
+    std::vector<std::int32_t> all(box.hexes.size());
+    for (std::size_t e = 0; e < all.size(); ++e) all[e] = std::int32_t(e);
+    solver.addEigenstrain(all, history);
+}
+
 } // namespace softgrain::fem::testing

@@ -32,8 +32,10 @@ double ExplicitSolver::elementTimeStepEstimate() const
         // changes. With the reference density, a membrane shrunk by eps = -0.3 had its step
         // estimated at 0.7 of the start where the exact limit is 1/sqrt(0.7) of it, 1.7x too short;
         // an expanded one was estimated too long.
+        // A folded cell (no volume left) has no stable step: 0, which the callers report as a
+        // collapse (its density would be negative, its wave speed NaN, and the min would skip it).
         const double currentDensity = elementDensity_[e] * referenceVolume_[e] / volume;
-        smallest = std::min(smallest, length / std::sqrt(pWave / currentDensity));
+        smallest = std::min(smallest, volume > 0 ? length / std::sqrt(pWave / currentDensity) : 0.0);
     }
     return smallest;
 }
@@ -71,7 +73,8 @@ double ExplicitSolver::criticalTimeStep() const
     // cells' shapes and masses but not how the material's tangent has changed (a St Venant-
     // Kirchhoff cube pulled to twice its length stiffens while its cells' density rises, and the
     // scaled estimate would come out above the exact limit).
-    const bool moved = calibratedCriticalStep_ > 0 && std::abs(elementEstimate / calibrationElementEstimate_ - 1) > 0.1;
+    // Not on a folded mesh (estimate 0): its linearisation means nothing, and 0 is returned.
+    const bool moved = calibratedCriticalStep_ > 0 && elementEstimate > 0 && std::abs(elementEstimate / calibrationElementEstimate_ - 1) > 0.1;
     if (calibratedCriticalStep_ == 0 || moved) {
         calibratedCriticalStep_ = criticalTimeStepByPowerIteration();
         calibrationElementEstimate_ = elementEstimate;

@@ -113,11 +113,15 @@ TEST(Stability, ElementEstimateAgainstExactLimit)
 // block swollen by F_theta = (1 + eps) I keeps its mass and, stress-free, its material: its
 // stiffness K scales by (1 + eps) (P = (1 + eps)^2 P(Fe), Fe = I), so the exact limit
 // 2 / omega_max scales by 1 / sqrt(1 + eps) (1.195 at eps = -0.3, 0.877 at +0.3).
-// Reference: the power-iteration limit of the deformed block (and that theory, 1%).
-// Tolerances: the per-element estimate changes by the same factor as that limit, within 3%
-// (with the reference density in it, it fell to 0.7 at -0.3 where the limit rose 1.195x: 1.7x
-// too many steps, and rose 1.3x at +0.3 where the limit fell: unstable); criticalTimeStep()
-// within 3% of the limit.
+// References: that theory, and the power-iteration limit of the deformed block.
+// Tolerances: the power iteration against the theory 1% (its convergence: within 1% in 30
+// iterations); the per-element estimate against the theory 1e-4, because for a uniform
+// stress-free swelling it is exact (L ~ (1 + eps), density ~ (1 + eps)^-3) and the block is at
+// rest to 1e-6 (with the reference density it fell to 0.7 at -0.3 where the limit rose 1.195x:
+// 1.7x too many steps, and rose 1.3x at +0.3 where the limit fell: unstable); criticalTimeStep()
+// bounded by the theory of its power iteration, which converges from above: not below the
+// 300-iteration limit (1e-3, round-off), and 0.9 of it (stableTimeStep) below that limit (its 50
+// iterations came out 1.2% above it on the shrunk block, 0.4% on the swollen one).
 class StepUnderEigenstrain : public ::testing::TestWithParam<double> {};
 
 TEST_P(StepUnderEigenstrain, CriticalStepFollowsTheFreeSwelling)
@@ -136,10 +140,12 @@ TEST_P(StepUnderEigenstrain, CriticalStepFollowsTheFreeSwelling)
     const double exact = solver.criticalTimeStepByPowerIteration(300);
     EXPECT_NEAR(exact / exactAtStart, 1 / std::sqrt(1 + eps), 0.01 / std::sqrt(1 + eps));
     const double estimateChange = solver.elementTimeStepEstimate() / estimateAtStart;
-    EXPECT_NEAR(estimateChange, exact / exactAtStart, 0.03 * exact / exactAtStart);
-    EXPECT_NEAR(solver.criticalTimeStep() / exact, 1.0, 0.03);
+    EXPECT_NEAR(estimateChange, 1 / std::sqrt(1 + eps), 1e-4 / std::sqrt(1 + eps));
+    EXPECT_GT(solver.criticalTimeStep() / exact, 1 - 1e-3);
+    EXPECT_LT(solver.stableTimeStep(), exact);
     RecordProperty("elementEstimateChange", std::to_string(estimateChange));
     RecordProperty("exactChange", std::to_string(exact / exactAtStart));
+    RecordProperty("criticalOverExact", std::to_string(solver.criticalTimeStep() / exact));
 }
 
 INSTANTIATE_TEST_SUITE_P(ShrunkAndSwollen, StepUnderEigenstrain, ::testing::Values(-0.3, 0.3),
@@ -154,6 +160,9 @@ TEST(Stability, InvertedElementIsReported)
     state.position.z[4] = state.position.z[5] = state.position.z[6] = state.position.z[7] = -0.01;   // top below bottom
     solver.restoreState(state);
     EXPECT_THROW(solver.step(1e-7), InvertedElementError);
+    // A folded cell has no stable step: the estimate says 0 (not a NaN that the min would skip,
+    // leaving infinity for this one-cell mesh), and no power iteration is run on it.
+    EXPECT_EQ(solver.elementTimeStepEstimate(), 0.0);
 }
 
 } // namespace

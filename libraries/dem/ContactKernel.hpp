@@ -31,12 +31,25 @@ struct ContactResponse {
 // Rotates the stored tangential displacement into the current tangent plane keeping its length
 // (the contact frame turns with the pair), so that a rigid rotation of the pair does not
 // change the spring force.
+// Projecting out the normal part s_n = s.n shortens the spring to |s|^2 (1 - x), x = s_n^2 / |s|^2,
+// and the rescaling by (1 - x)^(-1/2) restores it. The frame turns by a tiny angle per step, so x
+// is tiny; then the series 1 + x/2 + 3x^2/8 is exact to round-off (next term 5x^3/16 < 3.2e-16
+// for x < 1e-5) and needs no square root. 1/|s|^2 depends on the stored spring only, not on this
+// step's normal, so it is computed while the pair's distance is (off the contact's longest chain
+// of dependent operations: distance root, normal, projection, rescaling, Coulomb test).
 inline void rotateIntoTangentPlane(Vec3& shear, const Vec3& normal)
 {
     const double lengthBefore2 = squaredNorm(shear);
     if (lengthBefore2 == 0.0)
         return;
-    shear -= dot(shear, normal) * normal;
+    const double inverseLengthBefore2 = 1.0 / lengthBefore2;
+    const double normalPart = dot(shear, normal);
+    shear -= normalPart * normal;
+    const double x = normalPart * normalPart * inverseLengthBefore2;
+    if (x < 1e-5) {
+        shear *= 1.0 + x * (0.5 + 0.375 * x);
+        return;
+    }
     const double lengthAfter2 = squaredNorm(shear);
     if (lengthAfter2 > 0.0)
         shear *= std::sqrt(lengthBefore2 / lengthAfter2);
@@ -52,7 +65,8 @@ template <class Damping, class Tangential, class Rolling>
     const double normalStiffness = 2.0 * elasticity.effectiveModulus * contactRadius; // S_n
     const double normalVelocity = dot(c.relativeVelocity, c.normal); // < 0 while approaching
     const double elasticNormal = 2.0 / 3.0 * normalStiffness * c.overlap; // 4/3 E* sqrt(R*) delta^1.5
-    r.normalForce = elasticNormal - damping.normalCoefficient(normalStiffness, c.effectiveMass) * normalVelocity;
+    const double normalDamping = damping.normalCoefficient(normalStiffness, c.effectiveMass);
+    r.normalForce = elasticNormal - normalDamping * normalVelocity;
     r.force = r.normalForce * c.normal;
 
     if constexpr (std::is_same_v<Tangential, MindlinTangential>) {
@@ -71,7 +85,9 @@ template <class Damping, class Tangential, class Rolling>
             r.tangentialForce = elasticTangential;
         } else {
             r.tangentialForce = elasticTangential -
-                                damping.tangentialCoefficient(tangentialStiffness, c.effectiveMass) * tangentialVelocity;
+                                damping.tangentialCoefficient(normalDamping, elasticity.tangentialStiffnessRatioRoot,
+                                                              c.effectiveMass) *
+                                    tangentialVelocity;
         }
         r.force += r.tangentialForce;
     } else {

@@ -35,9 +35,12 @@ struct RestitutionDamping {
     {
         return coefficient(normalStiffness, reducedMass);
     }
-    [[nodiscard]] double tangentialCoefficient(double tangentialStiffness, double reducedMass) const
+    // gamma grows as sqrt(S), and S_t / S_n = 4 G* / E* at every overlap, so gamma_t is gamma_n
+    // times sqrt(4 G* / E*) (PairElasticity::tangentialStiffnessRatioRoot): one square root per
+    // contact fewer than gamma_t from S_t.
+    [[nodiscard]] double tangentialCoefficient(double normalCoefficient, double stiffnessRatioRoot, double) const
     {
-        return coefficient(tangentialStiffness, reducedMass);
+        return normalCoefficient * stiffnessRatioRoot;
     }
 };
 
@@ -48,7 +51,7 @@ struct ViscousReducedMassDamping {
     double tangentialRate = 0.0;
 
     [[nodiscard]] double normalCoefficient(double, double reducedMass) const { return normalRate * reducedMass; }
-    [[nodiscard]] double tangentialCoefficient(double, double reducedMass) const
+    [[nodiscard]] double tangentialCoefficient(double, double, double reducedMass) const
     {
         return tangentialRate * reducedMass;
     }

@@ -4,6 +4,7 @@
 // R* = r_i r_j / (r_i + r_j) (R* = r for a wall: a sphere of infinite radius), m* likewise.
 #include "dem/Material.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -12,6 +13,7 @@ namespace softgrain::dem {
 struct PairElasticity {
     double effectiveModulus = 0.0;      // E*, Pa
     double effectiveShearModulus = 0.0; // G*, Pa
+    double tangentialStiffnessRatioRoot = 0.0; // sqrt(S_t / S_n) = sqrt(4 G* / E*)
 };
 
 [[nodiscard]] inline PairElasticity pairElasticity(const Material& a, const Material& b)
@@ -19,7 +21,7 @@ struct PairElasticity {
     const double inverseModulus = (1.0 - a.poissonRatio * a.poissonRatio) / a.youngsModulus +
                                   (1.0 - b.poissonRatio * b.poissonRatio) / b.youngsModulus;
     const double inverseShear = (2.0 - a.poissonRatio) / a.shearModulus() + (2.0 - b.poissonRatio) / b.shearModulus();
-    return {1.0 / inverseModulus, 1.0 / inverseShear};
+    return {1.0 / inverseModulus, 1.0 / inverseShear, std::sqrt(4.0 * inverseModulus / inverseShear)};
 }
 
 [[nodiscard]] constexpr double reducedValue(double a, double b) { return a * b / (a + b); }

@@ -102,8 +102,11 @@ public:
         c.relativeVelocity = (a.velocity - armI * cross(a.angularVelocity, c.normal)) -
                              (Vec3{m.vx, m.vy, m.vz} + armJ * cross(wj, c.normal));
         c.relativeAngularVelocity = a.angularVelocity - wj;
-        c.effectiveRadius = reducedValue(a.radius, radiusJ);
-        c.effectiveMass = reducedValue(a.mass, m.mass);
+        // R* = r_i r_j / (r_i + r_j) and m* likewise, with one division for both.
+        const double radiusSum = a.radius + radiusJ, massSum = a.mass + m.mass;
+        const double inverseSums = 1.0 / (radiusSum * massSum);
+        c.effectiveRadius = a.radius * radiusJ * massSum * inverseSums;
+        c.effectiveMass = a.mass * m.mass * radiusSum * inverseSums;
         const ContactResponse r =
             hertzMindlin(damping_, tangential_, rolling_, elasticity_(a.material, m.material), c, shear, dt_);
         out.force = r.force;

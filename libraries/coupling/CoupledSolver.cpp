@@ -93,6 +93,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     demSettings.gravity = settings_.control.gravity * (1.0 / q.particleDensityScaling);
     demSettings.accumulation = settings_.control.deterministic ? dem::ForceAccumulation::deterministic : dem::ForceAccumulation::direct;
     dem_ = std::make_unique<dem::DemSimulation>(std::move(particles), materials, settings_.contact, demSettings);
+    dem_->setVelocityDrag(settings_.control.quasiStatic.particleDamping);
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);
     wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall(*fem_));
 
@@ -247,8 +248,6 @@ void CoupledSolver::advanceCycle(double femStep)
     const double demStep = femStep / steps_.subCycles;
     dem_->setTimeStep(demStep);
     auto& wall = dem_->triangulatedWall(wallIndex_);
-    const double drag = settings_.control.quasiStatic.particleDamping;
-    const double dragFactor = std::exp(-drag * demStep);
     // 1. The wall takes the membrane's current surface.
     membraneWall_->updateWall(wall, *fem_);
     // 2. DEM sub-steps against it. Velocity Verlet changes a particle's half-step momentum by
@@ -256,14 +255,7 @@ void CoupledSolver::advanceCycle(double femStep)
     //    the membrane then receives exactly the impulse the particles lose.
     for (int s = 0; s < steps_.subCycles; ++s) {
         membraneWall_->accumulate(wall);
-        dem_->step();
-        if (drag > 0) {
-            auto& p = dem_->particles();
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                p.vx[i] *= dragFactor; p.vy[i] *= dragFactor; p.vz[i] *= dragFactor;
-                p.wx[i] *= dragFactor; p.wy[i] *= dragFactor; p.wz[i] *= dragFactor;
-            }
-        }
+        dem_->step(); // with the quasi-static drag on the particles (setVelocityDrag)
     }
     // 3. Their mean reaction loads the membrane.
     membraneWall_->applyTo(*fem_);

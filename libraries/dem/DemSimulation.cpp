@@ -47,6 +47,9 @@ std::size_t DemSimulation::addTriangulatedWall(TriangulatedWall wall, WallMotion
 void DemSimulation::updateContactSearch(std::optional<bool> particlesBeyondSkin)
 {
     // The particles' share of the test may have been made already, inside the first half-step.
+    // Otherwise the test reads ParticleData, so that is brought up to date first.
+    if (!particlesBeyondSkin)
+        syncParticles();
     bool rebuild = contactSearchStale_ ||
                    (particlesBeyondSkin ? *particlesBeyondSkin : neighbours_.needsRebuild(particles_));
     // The candidates stay complete while particle and node motions each stay below skin/2.
@@ -62,6 +65,7 @@ void DemSimulation::updateContactSearch(std::optional<bool> particlesBeyondSkin)
     }
     if (!rebuild)
         return;
+    syncParticles(); // the search reads ParticleData's positions
     neighbours_.rebuild(particles_);
     for (auto& mesh : meshes_)
         mesh.wall.rebuildCandidates(particles_, neighbours_.grid(), settings_.skin);
@@ -85,6 +89,7 @@ double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
     const auto hertzEnergy = [](const PairElasticity& e, double effectiveRadius, double overlap) {
         return 8.0 / 15.0 * e.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5);
     };
+    syncParticles();
     double energy = 0.0;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
@@ -118,7 +123,7 @@ double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
 std::size_t DemSimulation::particleContactCount() const
 {
     std::size_t count = 0;
-    const ParticleData& p = particles_;
+    const ParticleData& p = particles();
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
     for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)

@@ -11,7 +11,8 @@
 // Forces are computed in parallel (OpenMP): one sweep over the neighbour rows adds each pair to
 // both particles, every particle's sum in one fixed order whatever the thread count (results are
 // bitwise independent of it), then each particle's wall contacts and velocity half-kick follow
-// in the same sweep (DemSimulation.cpp explains the order and the thread blocks).
+// in the same sweep (ForceSweep.cpp explains the order and the thread blocks). The step works on
+// packed per-particle records (DemStep.cpp); particles() hands out ParticleData brought up to date.
 #include "dem/ContactModel.hpp"
 #include "dem/DemState.hpp"
 #include "dem/EffectiveProperties.hpp"
@@ -53,13 +54,34 @@ class DemSimulation {
 public:
     DemSimulation(ParticleData particles, MaterialTable materials, ContactModel model, DemSettings settings);
 
-    [[nodiscard]] ParticleData& particles() { return particles_; }
-    [[nodiscard]] const ParticleData& particles() const { return particles_; }
+    // The particles, brought up to date first. While the simulation steps, the positions,
+    // velocities, forces and torques live in the packed records of the force sweep
+    // (PairContact.hpp), and ParticleData is written from them only when someone asks: a step
+    // that also kept twelve struct-of-arrays columns current moved twice the bytes (the settling
+    // benchmark: 0.86 of the time without them). The non-const access may change anything
+    // (velocities, radii, appended particles), so the next step packs from ParticleData again:
+    // take it once, not every step. Neither is safe against a step() running at the same time.
+    [[nodiscard]] ParticleData& particles()
+    {
+        syncParticles();
+        packedCurrent_ = false;
+        return particles_;
+    }
+    [[nodiscard]] const ParticleData& particles() const
+    {
+        syncParticles();
+        return particles_;
+    }
     [[nodiscard]] const MaterialTable& materials() const { return materials_; }
     [[nodiscard]] const DemSettings& settings() const { return settings_; }
     [[nodiscard]] double time() const { return time_; }
     void setTimeStep(double dt) { settings_.timeStep = dt; }
     void setGravity(const Vec3& g) { settings_.gravity = g; }
+    // Viscous drag on every particle, rate in 1/s: at the end of each step the velocities and
+    // angular velocities are multiplied by exp(-rate dt) (the coupling's quasi-static damping;
+    // 0 = none). Inside the step, so that the caller need not change the particles every step.
+    void setVelocityDrag(double rate);
+    [[nodiscard]] double velocityDrag() const { return velocityDrag_; }
     // Switches the contact law between steps (e.g. frictionless while packing, then frictional);
     // tangential springs are kept.
     void setContactModel(ContactModel model) { model_ = std::move(model); }
@@ -99,19 +121,28 @@ private:
     // Rebuilds the neighbour list and wall candidates when needed; particlesBeyondSkin is the
     // particles' part of that test when the caller has made it (firstHalfStep).
     void updateContactSearch(std::optional<bool> particlesBeyondSkin = std::nullopt);
-    // Velocity half-kick and drift of every particle, and (with checkNeighbourList) whether some particle moved or grew beyond its share of the skin.
+    // Velocity half-kick and drift of every particle in the packed records, their loads cleared
+    // for the sweep, and (with checkNeighbourList) whether some particle moved or grew beyond its
+    // share of the skin.
     bool firstHalfStep(bool checkNeighbourList);
+    // Whether some particle has moved or grown beyond its share of the skin (packed records).
+    [[nodiscard]] bool packedBeyondSkin() const;
     // Forces, torques and wall reactions (ForceSweep.cpp); with halfKickAfterwards each particle
-    // also gets the second half-kick of velocity Verlet as soon as its force is complete.
-    // alreadyPacked: the packed copies (sweep_) are current, made by firstHalfStep.
+    // also gets the second half-kick of velocity Verlet (and the drag) as soon as its force is
+    // complete. loadsCleared: firstHalfStep has just cleared the packed loads.
     void evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin = std::nullopt,
-                        bool alreadyPacked = false);
-    // The packed copies the force sweep reads (PairContact.hpp), from particles_.
-    void packForSweep(bool threaded);
+                        bool loadsCleared = false);
+    // The packed records from ParticleData, if ParticleData was handed out for change since.
+    void ensurePacked();
+    // ParticleData from the packed records, if a step has moved them on since.
+    void syncParticles() const;
     // The first row of each thread's block in the force sweep, for this many threads.
     void updateSweepBlocks(std::size_t threads);
 
-    ParticleData particles_;
+    // mutable: a cache of the packed records' state, filled by syncParticles() on const access.
+    mutable ParticleData particles_;
+    mutable bool particlesCurrent_ = true; // particles_ holds the current state
+    bool packedCurrent_ = false;           // sweep_ holds it (positions, velocities, forces)
     MaterialTable materials_;
     ContactModel model_;
     DemSettings settings_;
@@ -133,9 +164,10 @@ private:
     std::vector<CrossPair> crossPairs_; // indexed by pair; only the cross pairs are written
     std::vector<std::size_t> sweepBlockStart_; // [thread]: first row of its block; back() = particles
     std::size_t sweepBlocksBuild_ = 0;         // the neighbour-list build they were made for
-    SweepParticles sweep_;              // packed copies of the particles for the force sweep
+    SweepParticles sweep_;              // the particles' stepping state, packed for the force sweep
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;
+    double velocityDrag_ = 0.0; // 1/s
     bool forcesCurrent_ = false;
     bool contactSearchStale_ = true;
 };

@@ -7,7 +7,7 @@ namespace softgrain::dem {
 DemState DemSimulation::saveState() const
 {
     DemState s;
-    s.particles = particles_;
+    s.particles = particles();
     s.time = time_;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
@@ -34,6 +34,8 @@ void DemSimulation::restoreState(const DemState& s)
                                     + std::to_string(s.planeShear.size()) + " plane walls, this simulation " + std::to_string(meshes_.size())
                                     + " and " + std::to_string(planes_.size()));
     particles_ = s.particles;
+    particlesCurrent_ = true;
+    packedCurrent_ = false; // packed again, forces included, by the next step
     time_ = s.time;
     // A fresh contact search over the restored positions; the springs then go back beside their
     // pairs and wall features, so no force jumps at the restart step.

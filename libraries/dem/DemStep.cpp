@@ -1,73 +1,143 @@
 // One velocity-Verlet step in two sweeps over the particles: the first half-step (half-kick,
-// drift, the packed copies for the sweep, neighbour-list test) and the force sweep
-// (ForceSweep.cpp), which
-// ends with each particle's second half-kick. A settled bed has only a few pairs per particle, so
-// every extra pass over the particle arrays is a sizeable share of the step.
+// drift, cleared loads, neighbour-list test) and the force sweep (ForceSweep.cpp), which ends
+// with each particle's second half-kick. Both work on the packed records (PairContact.hpp), which
+// hold the stepping state; ParticleData is written from them only when asked (particles()). A
+// settled bed has only a few pairs per particle, so every extra pass over the particles is a
+// sizeable share of the step.
 #include "dem/DemSimulation.hpp"
 #include "dem/PairContact.hpp"
 
+#include <cmath>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 namespace softgrain::dem {
 
-bool DemSimulation::firstHalfStep(bool checkNeighbourList)
+void DemSimulation::setVelocityDrag(double rate)
 {
-    // Several short loops instead of one: each touches at most eight arrays. The arrays are as
-    // long as one another and often start at the same offset within a page (large blocks come
-    // straight from mmap), so one loop over all of them maps more lines to one L1 set than the
-    // set holds, and every access then misses (measured here: the fused loop cost three times
-    // the split ones).
+    if (!(rate >= 0.0))
+        throw std::invalid_argument("DEM: velocity drag must be >= 0 (1/s), got " + std::to_string(rate));
+    velocityDrag_ = rate;
+}
+
+void DemSimulation::ensurePacked()
+{
+    if (packedCurrent_)
+        return;
+    // Short loops of few arrays each: the columns are as long as one another and often start at
+    // the same offset within a page (large blocks come straight from mmap), so one loop over all
+    // of them maps more lines to one L1 set than the set holds (measured here: three times the
+    // split loops' cost).
+    const ParticleData& p = particles_;
+    const std::size_t n = p.size();
+    sweep_.resize(n);
+    const std::span<PackedPosition> position = sweep_.position;
+    const std::span<PackedMotion> motion = sweep_.motion;
+    const std::span<PackedLoad> load = sweep_.load;
+#pragma omp parallel if (n >= settings_.minimumParticlesForThreads)
+    {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            position[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
+            motion[i].mass = p.mass[i];
+            motion[i].material = p.material[i];
+        }
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            motion[i].vx = p.vx[i]; motion[i].vy = p.vy[i]; motion[i].vz = p.vz[i];
+            motion[i].wx = p.wx[i]; motion[i].wy = p.wy[i]; motion[i].wz = p.wz[i];
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            load[i] = {{p.fx[i], p.fy[i], p.fz[i]}, {p.tx[i], p.ty[i], p.tz[i]}};
+    }
+    packedCurrent_ = true;
+}
+
+void DemSimulation::syncParticles() const
+{
+    if (particlesCurrent_)
+        return;
     ParticleData& p = particles_;
     const std::size_t n = p.size();
+    const std::span<const PackedPosition> position = sweep_.position;
+    const std::span<const PackedMotion> motion = sweep_.motion;
+    const std::span<const PackedLoad> load = sweep_.load;
+#pragma omp parallel if (n >= settings_.minimumParticlesForThreads)
+    {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            p.x[i] = position[i].x; p.y[i] = position[i].y; p.z[i] = position[i].z;
+        }
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            p.vx[i] = motion[i].vx; p.vy[i] = motion[i].vy; p.vz[i] = motion[i].vz;
+        }
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            p.wx[i] = motion[i].wx; p.wy[i] = motion[i].wy; p.wz[i] = motion[i].wz;
+        }
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            p.fx[i] = load[i].force.x; p.fy[i] = load[i].force.y; p.fz[i] = load[i].force.z;
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            p.tx[i] = load[i].torque.x; p.ty[i] = load[i].torque.y; p.tz[i] = load[i].torque.z;
+        }
+    }
+    particlesCurrent_ = true;
+}
+
+bool DemSimulation::firstHalfStep(bool checkNeighbourList)
+{
+    ensurePacked();
+    const std::size_t n = particles_.size();
     const double dt = settings_.timeStep, half = 0.5 * dt;
     const Vec3 g = settings_.gravity;
-    const std::span<double> x = p.x, y = p.y, z = p.z, vx = p.vx, vy = p.vy, vz = p.vz, wx = p.wx, wy = p.wy,
-                            wz = p.wz;
-    const std::span<const double> fx = p.fx, fy = p.fy, fz = p.fz, tx = p.tx, ty = p.ty, tz = p.tz;
-    const std::span<const double> mass = p.mass, inertia = p.inertia, radius = p.radius;
-    const std::span<const int> material = p.material;
-    sweep_.resize(n);
+    const std::span<const double> inertia = particles_.inertia;
     const std::span<PackedPosition> position = sweep_.position;
     const std::span<PackedMotion> motion = sweep_.motion;
     const std::span<PackedLoad> load = sweep_.load;
     const NeighbourList::BuildReference built = neighbours_.buildReference();
     bool beyondSkin = false;
-#pragma omp parallel if (n >= settings_.minimumParticlesForThreads)
-    {
-        // Each loop also writes the packed copies the force sweep reads (PairContact.hpp), so
-        // that the sweep needs no packing pass of its own over the same arrays.
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            const double halfOverMass = half / mass[i];
-            PackedMotion& m = motion[i];
-            m.vx = vx[i] += halfOverMass * fx[i] + half * g.x;
-            m.vy = vy[i] += halfOverMass * fy[i] + half * g.y;
-            m.vz = vz[i] += halfOverMass * fz[i] + half * g.z;
-            m.mass = mass[i];
-        }
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            const double halfOverInertia = half / inertia[i];
-            PackedMotion& m = motion[i];
-            m.wx = wx[i] += halfOverInertia * tx[i];
-            m.wy = wy[i] += halfOverInertia * ty[i];
-            m.wz = wz[i] += halfOverInertia * tz[i];
-            m.material = material[i];
-        }
-        // The same static schedule: each thread drifts the particles it has just kicked.
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            position[i] = {x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i], radius[i]};
-            load[i] = {};
-        }
-        if (checkNeighbourList) {
-#pragma omp for reduction(|| : beyondSkin) schedule(static)
-            for (std::size_t i = 0; i < n; ++i)
-                beyondSkin = beyondSkin || NeighbourList::beyondHalfSkin(x[i] - built.x[i], y[i] - built.y[i],
-                                                                         z[i] - built.z[i],
-                                                                         radius[i] - built.radius[i], built.halfSkin);
-        }
+    // One loop: the packed records are three streams, the build reference four more.
+#pragma omp parallel for reduction(|| : beyondSkin) schedule(static) if (n >= settings_.minimumParticlesForThreads)
+    for (std::size_t i = 0; i < n; ++i) {
+        PackedMotion& m = motion[i];
+        PackedPosition& q = position[i];
+        const PackedLoad& l = load[i];
+        const double halfOverMass = half / m.mass, halfOverInertia = half / inertia[i];
+        m.vx += halfOverMass * l.force.x + half * g.x;
+        m.vy += halfOverMass * l.force.y + half * g.y;
+        m.vz += halfOverMass * l.force.z + half * g.z;
+        m.wx += halfOverInertia * l.torque.x;
+        m.wy += halfOverInertia * l.torque.y;
+        m.wz += halfOverInertia * l.torque.z;
+        q.x += dt * m.vx;
+        q.y += dt * m.vy;
+        q.z += dt * m.vz;
+        load[i] = {};
+        if (checkNeighbourList)
+            beyondSkin = beyondSkin || NeighbourList::beyondHalfSkin(q.x - built.x[i], q.y - built.y[i], q.z - built.z[i],
+                                                                     q.radius - built.radius[i], built.halfSkin);
     }
+    particlesCurrent_ = false;
+    return beyondSkin;
+}
+
+bool DemSimulation::packedBeyondSkin() const
+{
+    const std::size_t n = particles_.size();
+    const std::span<const PackedPosition> position = sweep_.position;
+    const NeighbourList::BuildReference built = neighbours_.buildReference();
+    bool beyondSkin = false;
+#pragma omp parallel for reduction(|| : beyondSkin) schedule(static) if (n >= settings_.minimumParticlesForThreads)
+    for (std::size_t i = 0; i < n; ++i)
+        beyondSkin = beyondSkin || NeighbourList::beyondHalfSkin(position[i].x - built.x[i], position[i].y - built.y[i],
+                                                                 position[i].z - built.z[i],
+                                                                 position[i].radius - built.radius[i], built.halfSkin);
     return beyondSkin;
 }
 
@@ -79,19 +149,26 @@ void DemSimulation::step()
     if (!forcesCurrent_ || particles_.size() != neighbours_.particleCount())
         computeForces();
     // Radius growth changes the radii after this pass, so then the list is tested afterwards.
-    const bool checkHere = !growth_ && neighbours_.builtFor(particles_.size());
-    const bool beyondSkin = firstHalfStep(checkHere);
+    const bool listBuilt = neighbours_.builtFor(particles_.size());
+    bool beyondSkin = firstHalfStep(listBuilt && !growth_);
     for (auto& plane : planes_)
         plane.advance(dt);
     for (auto& mesh : meshes_)
         if (mesh.motion == WallMotion::nodeVelocities)
             mesh.wall.advance(dt);
     time_ += dt;
-    if (growth_)
+    if (growth_) {
+        // Growth changes radii and inertias only, which ParticleData holds current (the packed
+        // records carry a copy of the radius).
         growth_->apply(particles_, time_);
-    // Forces at the new positions, then the second half-kick. The first half-step packed the
-    // particles for the sweep, unless radius growth has changed them since.
-    evaluateForces(true, checkHere ? std::optional<bool>(beyondSkin) : std::nullopt, !growth_);
+        const std::span<PackedPosition> position = sweep_.position;
+        const std::span<const double> radius = particles_.radius;
+        for (std::size_t i = 0; i < position.size(); ++i)
+            position[i].radius = radius[i];
+        beyondSkin = listBuilt && packedBeyondSkin();
+    }
+    // Forces at the new positions, then the second half-kick.
+    evaluateForces(true, listBuilt ? std::optional<bool>(beyondSkin) : std::nullopt, true);
 }
 
 void DemSimulation::run(std::size_t steps)

@@ -22,42 +22,10 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <span>
 
 namespace softgrain::dem {
-
-void DemSimulation::packForSweep(bool threaded)
-{
-    // Short loops of few arrays each (see firstHalfStep).
-    const ParticleData& p = particles_;
-    const std::size_t n = p.size();
-    sweep_.resize(n);
-    const std::span<PackedPosition> position = sweep_.position;
-    const std::span<PackedMotion> motion = sweep_.motion;
-    const std::span<PackedLoad> load = sweep_.load;
-#pragma omp parallel if (threaded)
-    {
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            position[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
-            load[i] = {};
-        }
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            motion[i].vx = p.vx[i];
-            motion[i].vy = p.vy[i];
-            motion[i].vz = p.vz[i];
-            motion[i].mass = p.mass[i];
-        }
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            motion[i].wx = p.wx[i];
-            motion[i].wy = p.wy[i];
-            motion[i].wz = p.wz[i];
-            motion[i].material = p.material[i];
-        }
-    }
-}
 
 void DemSimulation::updateSweepBlocks(std::size_t threads)
 {
@@ -91,18 +59,22 @@ void DemSimulation::updateSweepBlocks(std::size_t threads)
 }
 
 void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin,
-                                   bool alreadyPacked)
+                                   bool loadsCleared)
 {
+    const std::size_t n = particles_.size();
+    const bool threaded = n >= settings_.minimumParticlesForThreads;
+    if (!loadsCleared) {
+        ensurePacked();
+        const std::span<PackedLoad> cleared = sweep_.load;
+#pragma omp parallel for schedule(static) if (threaded)
+        for (std::size_t i = 0; i < n; ++i)
+            cleared[i] = {};
+    }
     updateContactSearch(particlesBeyondSkin);
-    ParticleData& p = particles_;
-    const std::size_t n = p.size();
     const double dt = settings_.timeStep;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
     const auto history = neighbours_.contactHistory();
-    const bool threaded = n >= settings_.minimumParticlesForThreads;
-    if (!alreadyPacked)
-        packForSweep(threaded);
     const std::span<PackedLoad> load = sweep_.load;
     const std::span<PackedMotion> motion = sweep_.motion;
     if (threaded && omp_get_max_threads() > 1 && crossPairs_.size() < partner.size())
@@ -110,11 +82,9 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
     if (threaded && omp_get_max_threads() > 1)
         updateSweepBlocks(static_cast<std::size_t>(omp_get_max_threads()));
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    // Local views: the sweep writes through them, and plain spans let the compiler keep the
-    // array addresses in registers.
-    const std::span<double> fx = p.fx, fy = p.fy, fz = p.fz, tx = p.tx, ty = p.ty, tz = p.tz;
-    const std::span<double> vx = p.vx, vy = p.vy, vz = p.vz, wx = p.wx, wy = p.wy, wz = p.wz;
-    const std::span<const double> inertia = p.inertia;
+    const std::span<const double> inertia = particles_.inertia;
+    // The drag of setVelocityDrag, applied with the second half-kick (1: none).
+    const double drag = velocityDrag_ > 0.0 ? std::exp(-velocityDrag_ * dt) : 1.0;
 
     withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
         const PairContact pairContact(sweep_, elasticity_, damping, tangential, rolling, dt);
@@ -244,19 +214,19 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                         load[j].torque += r.torqueSecond;
                     }
                     wallContacts(i, a, force, torque, scratch);
-                    // Results go to the packed copies first (lines already in cache; no later row
-                    // reads particle i) and to ParticleData in the short loops below.
+                    // The packed records hold the state (no later row reads particle i);
+                    // ParticleData is written from them when asked (syncParticles).
                     load[i] = {force, torque};
                     if (halfKickAfterwards) {
                         // The second half-kick of velocity Verlet, as soon as the force is complete.
                         const double overMass = halfStep / a.mass, overInertia = halfStep / inertia[i];
                         PackedMotion& m = motion[i];
-                        m.vx = a.velocity.x + (overMass * force.x + halfStep * gravity.x);
-                        m.vy = a.velocity.y + (overMass * force.y + halfStep * gravity.y);
-                        m.vz = a.velocity.z + (overMass * force.z + halfStep * gravity.z);
-                        m.wx = a.angularVelocity.x + overInertia * torque.x;
-                        m.wy = a.angularVelocity.y + overInertia * torque.y;
-                        m.wz = a.angularVelocity.z + overInertia * torque.z;
+                        m.vx = (a.velocity.x + (overMass * force.x + halfStep * gravity.x)) * drag;
+                        m.vy = (a.velocity.y + (overMass * force.y + halfStep * gravity.y)) * drag;
+                        m.vz = (a.velocity.z + (overMass * force.z + halfStep * gravity.z)) * drag;
+                        m.wx = (a.angularVelocity.x + overInertia * torque.x) * drag;
+                        m.wy = (a.angularVelocity.y + overInertia * torque.y) * drag;
+                        m.wz = (a.angularVelocity.z + overInertia * torque.z) * drag;
                     }
                 }
             };
@@ -265,27 +235,13 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
 #pragma omp barrier
             }
             sweepRows(firstCrossRow, end);
-            // Back to the struct-of-arrays state, each thread its own block.
-            for (std::size_t i = begin; i < end; ++i) {
-                fx[i] = load[i].force.x; fy[i] = load[i].force.y; fz[i] = load[i].force.z;
-            }
-            for (std::size_t i = begin; i < end; ++i) {
-                tx[i] = load[i].torque.x; ty[i] = load[i].torque.y; tz[i] = load[i].torque.z;
-            }
-            if (halfKickAfterwards) {
-                for (std::size_t i = begin; i < end; ++i) {
-                    vx[i] = motion[i].vx; vy[i] = motion[i].vy; vz[i] = motion[i].vz;
-                }
-                for (std::size_t i = begin; i < end; ++i) {
-                    wx[i] = motion[i].wx; wy[i] = motion[i].wy; wz[i] = motion[i].wz;
-                }
-            }
         }
     });
 
     for (auto& mesh : meshes_)
         mesh.wall.accumulateNodeReactions();
     forcesCurrent_ = true;
+    particlesCurrent_ = false; // the loads (and velocities) are new in the packed records only
 }
 
 } // namespace softgrain::dem

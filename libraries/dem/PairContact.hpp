@@ -1,9 +1,10 @@
 #pragma once
 // The particle-particle contact of the force sweep: the kinematics of a pair (i, j) and its
-// Hertz-Mindlin response. The sweep reads the particles from packed copies made at the start of
-// each force evaluation (SweepParticles), not from the struct-of-arrays ParticleData: a partner
-// j is a gather, and the (x, y, z, r) of the overlap test are then one cache line instead of four
-// (the velocities, mass and material of a touching partner one more instead of eight). The first
+// Hertz-Mindlin response. The sweep reads the particles from packed records (SweepParticles),
+// which hold the stepping state (DemSimulation::particles() writes the struct-of-arrays
+// ParticleData from them when asked): a partner j is a gather, and the (x, y, z, r) of the
+// overlap test are then one cache line instead of four (the velocities, mass and material of a
+// touching partner one more instead of eight). The first
 // particle of a row is loaded once for all its pairs (RowParticle). The call is forced inline:
 // the sweep calls it from two places (its own rows and the pairs that cross a thread's block),
 // and an out-of-line call reloads every array address per pair.

@@ -1,5 +1,6 @@
-// Thread-count independence of the deterministic force mode, and energy conservation of the
-// undamped, frictionless system.
+// Thread-count independence of the deterministic force mode, energy conservation of the
+// undamped, frictionless system, and the particles' state read or changed between steps (the
+// state lives in the force sweep's packed records; ParticleData is written from them on access).
 #include "DemTestScenes.hpp"
 
 #include "dem/EffectiveProperties.hpp"
@@ -8,7 +9,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <random>
 
 namespace softgrain::dem {
@@ -71,6 +75,67 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults)
     for (std::size_t i = 0; i < one.size(); ++i)
         largestForce = std::max(largestForce, std::abs(one.fz[i]));
     EXPECT_GT(largestForce, 0.0); // the scene does collide
+}
+
+// Every field a step changes, compared bit for bit.
+std::size_t differingValues(const ParticleData& a, const ParticleData& b)
+{
+    std::size_t differences = a.size() == b.size() ? 0 : 1;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        differences += a.x[i] != b.x[i] || a.y[i] != b.y[i] || a.z[i] != b.z[i];
+        differences += a.vx[i] != b.vx[i] || a.vy[i] != b.vy[i] || a.vz[i] != b.vz[i];
+        differences += a.wx[i] != b.wx[i] || a.wy[i] != b.wy[i] || a.wz[i] != b.wz[i];
+        differences += a.fx[i] != b.fx[i] || a.fy[i] != b.fy[i] || a.fz[i] != b.fz[i];
+        differences += a.tx[i] != b.tx[i] || a.ty[i] != b.ty[i] || a.tz[i] != b.tz[i];
+    }
+    return differences;
+}
+
+// Reference: a read is not an event of the simulation. Tolerance: bitwise equality of positions,
+// velocities, forces and torques after 200 steps, with the particles, the contact energy and a
+// restart state read after every step of one run and never in the other.
+TEST(ParticleAccess, ReadingBetweenStepsChangesNothing)
+{
+    DemSimulation quiet = boxOfParticles(6, test::hertzMindlin(0.5, 0.5), 2e-7, true, 7, true);
+    DemSimulation watched = boxOfParticles(6, test::hertzMindlin(0.5, 0.5), 2e-7, true, 7, true);
+    quiet.run(200);
+    double sum = 0.0;
+    for (int s = 0; s < 200; ++s) {
+        watched.step();
+        const DemSimulation& view = watched;
+        sum += view.particles().x[0] + view.contactElasticEnergy();
+        if (s % 7 == 0)
+            sum += static_cast<double>(watched.saveState().pairSprings.size());
+    }
+    EXPECT_TRUE(std::isfinite(sum));
+    EXPECT_EQ(differingValues(quiet.particles(), watched.particles()), 0u);
+}
+
+// Reference: setVelocityDrag's definition, v and w times exp(-rate dt) at the end of each step,
+// done here by hand through the non-const particles() after each step (which the next step must
+// then pack again). Tolerance: bitwise equality after 200 steps; and the drag must have slowed
+// the particles (kinetic energy below the undragged run's).
+TEST(ParticleAccess, DragEqualsScalingTheVelocitiesAfterEveryStep)
+{
+    const double rate = 500.0, dt = 2e-7;
+    DemSimulation dragged = boxOfParticles(6, test::hertzMindlin(0.5, 0.5), dt, true, 7, true);
+    DemSimulation byHand = boxOfParticles(6, test::hertzMindlin(0.5, 0.5), dt, true, 7, true);
+    DemSimulation free = boxOfParticles(6, test::hertzMindlin(0.5, 0.5), dt, true, 7, true);
+    dragged.setVelocityDrag(rate);
+    dragged.run(200);
+    free.run(200);
+    const double factor = std::exp(-rate * dt);
+    for (int s = 0; s < 200; ++s) {
+        byHand.step();
+        ParticleData& p = byHand.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.vx[i] *= factor; p.vy[i] *= factor; p.vz[i] *= factor;
+            p.wx[i] *= factor; p.wy[i] *= factor; p.wz[i] *= factor;
+        }
+    }
+    EXPECT_EQ(differingValues(dragged.particles(), byHand.particles()), 0u);
+    EXPECT_LT(dragged.particles().kineticEnergy(), 0.99 * free.particles().kineticEnergy());
+    EXPECT_THROW(dragged.setVelocityDrag(-1.0), std::invalid_argument);
 }
 
 // Reference: Hamiltonian mechanics: without damping and friction, kinetic plus Hertz elastic

@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "dem/TimeStep.hpp"
 #include "fem/Eigenstrain.hpp"
@@ -135,7 +136,7 @@ void CoupledSolver::setUpActuation()
         g.startTime = 0.0;
         g.endTime = a.actuationTime;
         g.chamber = a.chamber;
-        dem_->setRadiusGrowth(dem::RadiusGrowth(g, dem_->particles()));
+        dem_->setRadiusGrowth(dem::RadiusGrowth(g, std::as_const(*dem_).particles()));
         std::printf("Actuation: chamber %d particles grow %s by %g over %g s (mass constant)\n", a.chamber, a.law.c_str(), a.finalStrain, a.actuationTime);
         break;
     }
@@ -155,7 +156,7 @@ void CoupledSolver::chooseTimeSteps()
 {
     const auto& t = settings_.control.timeStep;
     steps_.subCycles = t.subCycles;
-    steps_.rayleigh = dem_->particles().size() ? dem::rayleighTimeStep(dem_->particles(), dem_->materials()) : 1.0;
+    steps_.rayleigh = std::as_const(*dem_).particles().size() ? dem::rayleighTimeStep(std::as_const(*dem_).particles(), dem_->materials()) : 1.0;
     steps_.femCritical = fem_->criticalTimeStep();
     const double femStable = fem_->stableTimeStep();
     if (t.automatic) {
@@ -172,8 +173,8 @@ void CoupledSolver::chooseTimeSteps()
             throw SimulationFailure("the fixed FEM step " + std::to_string(steps_.fem) + " s (demTimeStep x subCycles) is above the membrane's critical step "
                                     + std::to_string(steps_.femCritical) + " s: the run would blow up. Reduce system/controlDict timeStep/demTimeStep or subCycles, "
                                     "raise quasiStatic/membraneMassScaling, or use timeStep { mode automatic; }");
-        if (dem_->particles().size()) {
-            const auto assessment = dem::checkTimeStep(steps_.dem, dem_->particles(), dem_->materials(), 1.0);
+        if (std::as_const(*dem_).particles().size()) {
+            const auto assessment = dem::checkTimeStep(steps_.dem, std::as_const(*dem_).particles(), dem_->materials(), 1.0);
             if (assessment.warning) std::cout << "Warning: " << *assessment.warning << '\n';
         }
     }
@@ -194,7 +195,7 @@ std::string CoupledSolver::describeWorstElement() const
     std::string out = text;
     // The particle whose surface is nearest one of the element's nodes: a large or fast one there
     // points at a particle load rather than the actuation.
-    const dem::ParticleData& p = dem_->particles();
+    const dem::ParticleData& p = dem().particles();
     std::size_t nearest = p.size();
     double gap = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -269,7 +270,7 @@ void CoupledSolver::advanceCycle(double femStep)
 Diagnostics CoupledSolver::diagnostics() const
 {
     Diagnostics d;
-    const auto& p = dem_->particles();
+    const auto& p = dem().particles();
     d.demKinetic = p.kineticEnergy();
     d.contactElastic = dem_->contactElasticEnergy();
     d.particleContacts = dem_->particleContactCount();
@@ -313,7 +314,7 @@ Diagnostics CoupledSolver::diagnostics() const
 std::size_t CoupledSolver::particlesOutside() const
 {
     // Winding number of each cavity's deformed surface around each particle centre: 1 inside.
-    const auto& p = dem_->particles();
+    const auto& p = dem().particles();
     const auto& x = fem_->positions();
     // Each chamber's faces, looked up once, not per particle.
     std::map<int, const std::vector<mesh::Quad>*> cavityFaces;
@@ -349,7 +350,7 @@ void CoupledSolver::checkHealth(const Diagnostics& d) const
 
 void CoupledSolver::checkFinite() const
 {
-    const auto& p = dem_->particles();
+    const auto& p = dem().particles();
     char where[256];
     for (std::size_t i = 0; i < p.size(); ++i)
         if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i])) {
@@ -362,7 +363,7 @@ void CoupledSolver::checkFinite() const
 void CoupledSolver::checkOverlap(const Diagnostics& d) const
 {
     if (d.largestOverlapFraction <= settings_.control.limits.maxOverlapFraction) return;
-    const auto& p = dem_->particles();
+    const auto& p = dem().particles();
     const auto i = d.largestOverlapParticle;
     char where[256];
     std::snprintf(where, sizeof where, "particle %zu (chamber %d, radius %.4g m) at (%.4g, %.4g, %.4g) m overlaps by %.3g of its radius at t = %.6g s, above failure/maxOverlapFraction = %.3g",

@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace softgrain::dem {
@@ -138,6 +139,9 @@ private:
     void syncParticles() const;
     // The first row of each thread's block in the force sweep, for this many threads.
     void updateSweepBlocks(std::size_t threads);
+    // Thread `thread`'s rows [first, second) of the sweep in a team of `threads`; the first
+    // half-step uses the same split, so that each thread kicks the records it swept last.
+    [[nodiscard]] std::pair<std::size_t, std::size_t> sweepBlock(std::size_t thread, std::size_t threads) const;
 
     // mutable: a cache of the packed records' state, filled by syncParticles() on const access.
     mutable ParticleData particles_;

@@ -7,6 +7,8 @@
 #include "dem/DemSimulation.hpp"
 #include "dem/PairContact.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -102,26 +104,31 @@ bool DemSimulation::firstHalfStep(bool checkNeighbourList)
     const std::span<PackedLoad> load = sweep_.load;
     const NeighbourList::BuildReference built = neighbours_.buildReference();
     bool beyondSkin = false;
-    // One loop: the packed records are three streams, the build reference four more.
-#pragma omp parallel for reduction(|| : beyondSkin) schedule(static) if (n >= settings_.minimumParticlesForThreads)
-    for (std::size_t i = 0; i < n; ++i) {
-        PackedMotion& m = motion[i];
-        PackedPosition& q = position[i];
-        const PackedLoad& l = load[i];
-        const double halfOverMass = half / m.mass, halfOverInertia = half / inertia[i];
-        m.vx += halfOverMass * l.force.x + half * g.x;
-        m.vy += halfOverMass * l.force.y + half * g.y;
-        m.vz += halfOverMass * l.force.z + half * g.z;
-        m.wx += halfOverInertia * l.torque.x;
-        m.wy += halfOverInertia * l.torque.y;
-        m.wz += halfOverInertia * l.torque.z;
-        q.x += dt * m.vx;
-        q.y += dt * m.vy;
-        q.z += dt * m.vz;
-        load[i] = {};
-        if (checkNeighbourList)
-            beyondSkin = beyondSkin || NeighbourList::beyondHalfSkin(q.x - built.x[i], q.y - built.y[i], q.z - built.z[i],
-                                                                     q.radius - built.radius[i], built.halfSkin);
+    // One loop: the packed records are three streams, the build reference four more. Each thread
+    // takes its block of the last sweep, whose records are in its cache.
+#pragma omp parallel reduction(|| : beyondSkin) if (n >= settings_.minimumParticlesForThreads)
+    {
+        const auto [begin, end] = sweepBlock(static_cast<std::size_t>(omp_get_thread_num()),
+                                             static_cast<std::size_t>(omp_get_num_threads()));
+        for (std::size_t i = begin; i < end; ++i) {
+            PackedMotion& m = motion[i];
+            PackedPosition& q = position[i];
+            const PackedLoad& l = load[i];
+            const double halfOverMass = half / m.mass, halfOverInertia = half / inertia[i];
+            m.vx += halfOverMass * l.force.x + half * g.x;
+            m.vy += halfOverMass * l.force.y + half * g.y;
+            m.vz += halfOverMass * l.force.z + half * g.z;
+            m.wx += halfOverInertia * l.torque.x;
+            m.wy += halfOverInertia * l.torque.y;
+            m.wz += halfOverInertia * l.torque.z;
+            q.x += dt * m.vx;
+            q.y += dt * m.vy;
+            q.z += dt * m.vz;
+            load[i] = {};
+            if (checkNeighbourList)
+                beyondSkin = beyondSkin || NeighbourList::beyondHalfSkin(q.x - built.x[i], q.y - built.y[i], q.z - built.z[i],
+                                                                         q.radius - built.radius[i], built.halfSkin);
+        }
     }
     particlesCurrent_ = false;
     return beyondSkin;

@@ -58,6 +58,16 @@ void DemSimulation::updateSweepBlocks(std::size_t threads)
     sweepBlocksBuild_ = neighbours_.buildCount();
 }
 
+std::pair<std::size_t, std::size_t> DemSimulation::sweepBlock(std::size_t thread, std::size_t threads) const
+{
+    // The blocks of equal work (updateSweepBlocks); equal counts if the team is not the size
+    // they were made for.
+    const std::size_t n = particles_.size();
+    if (sweepBlockStart_.size() == threads + 1 && sweepBlockStart_.back() == n)
+        return {sweepBlockStart_[thread], sweepBlockStart_[thread + 1]};
+    return {n * thread / threads, n * (thread + 1) / threads};
+}
+
 void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin,
                                    bool loadsCleared)
 {
@@ -150,11 +160,8 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
         {
             const auto threads = static_cast<std::size_t>(omp_get_num_threads());
             const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-            // The blocks of equal work (updateSweepBlocks); equal counts if the team is not the
-            // size they were made for. Any split gives the same sums (see the top of this file).
-            const bool weighted = sweepBlockStart_.size() == threads + 1 && sweepBlockStart_.back() == n;
-            const std::size_t begin = weighted ? sweepBlockStart_[thread] : n * thread / threads;
-            const std::size_t end = weighted ? sweepBlockStart_[thread + 1] : n * (thread + 1) / threads;
+            // Any split gives the same sums (see the top of this file).
+            const auto [begin, end] = sweepBlock(thread, threads);
             WallContactScratch& scratch = scratch_[thread];
             if (threads > 1) {
                 // The cross pairs into this block, at the front of each particle's chain.

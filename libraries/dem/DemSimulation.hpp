@@ -59,7 +59,7 @@ public:
     // velocities, forces and torques live in the packed records of the force sweep
     // (PairContact.hpp), and ParticleData is written from them only when someone asks: a step
     // that also kept twelve struct-of-arrays columns current moved twice the bytes (the settling
-    // benchmark: 0.86 of the time without them). The non-const access may change anything
+    // benchmark: 0.87 of the CPU time without them). The non-const access may change anything
     // (velocities, radii, appended particles), so the next step packs from ParticleData again:
     // take it once, not every step. Neither is safe against a step() running at the same time.
     [[nodiscard]] ParticleData& particles()

@@ -156,7 +156,8 @@ void CoupledSolver::chooseTimeSteps()
 {
     const auto& t = settings_.control.timeStep;
     steps_.subCycles = t.subCycles;
-    steps_.rayleigh = std::as_const(*dem_).particles().size() ? dem::rayleighTimeStep(std::as_const(*dem_).particles(), dem_->materials()) : 1.0;
+    const dem::ParticleData& particles = std::as_const(*dem_).particles(); // a read: no repack at the next step
+    steps_.rayleigh = particles.size() ? dem::rayleighTimeStep(particles, dem_->materials()) : 1.0;
     steps_.femCritical = fem_->criticalTimeStep();
     const double femStable = fem_->stableTimeStep();
     if (t.automatic) {
@@ -173,8 +174,8 @@ void CoupledSolver::chooseTimeSteps()
             throw SimulationFailure("the fixed FEM step " + std::to_string(steps_.fem) + " s (demTimeStep x subCycles) is above the membrane's critical step "
                                     + std::to_string(steps_.femCritical) + " s: the run would blow up. Reduce system/controlDict timeStep/demTimeStep or subCycles, "
                                     "raise quasiStatic/membraneMassScaling, or use timeStep { mode automatic; }");
-        if (std::as_const(*dem_).particles().size()) {
-            const auto assessment = dem::checkTimeStep(steps_.dem, std::as_const(*dem_).particles(), dem_->materials(), 1.0);
+        if (particles.size()) {
+            const auto assessment = dem::checkTimeStep(steps_.dem, particles, dem_->materials(), 1.0);
             if (assessment.warning) std::cout << "Warning: " << *assessment.warning << '\n';
         }
     }

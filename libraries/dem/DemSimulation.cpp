@@ -85,11 +85,10 @@ void DemSimulation::updateContactSearch(std::optional<bool> particlesBeyondSkin)
 
 double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
 {
-    const ParticleData& p = particles_;
+    const ParticleData& p = particles();
     const auto hertzEnergy = [](const PairElasticity& e, double effectiveRadius, double overlap) {
         return 8.0 / 15.0 * e.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5);
     };
-    syncParticles();
     double energy = 0.0;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();

@@ -82,7 +82,6 @@ public:
     // angular velocities are multiplied by exp(-rate dt) (the coupling's quasi-static damping;
     // 0 = none). Inside the step, so that the caller need not change the particles every step.
     void setVelocityDrag(double rate);
-    [[nodiscard]] double velocityDrag() const { return velocityDrag_; }
     // Switches the contact law between steps (e.g. frictionless while packing, then frictional);
     // tangential springs are kept.
     void setContactModel(ContactModel model) { model_ = std::move(model); }

@@ -12,14 +12,17 @@
 namespace softgrain::coupling {
 namespace {
 
-constexpr char magic[] = "softgrain fem.state 2\n";
+// Version 3 added the critical-step calibration at the end; version 2 files (without it) still
+// read, and their restart calibrates the step again at the restart state.
+constexpr char magic[] = "softgrain fem.state 3\n";
+constexpr char magicVersion2[] = "softgrain fem.state 2\n";
 
 } // namespace
 
 // The size of fem::SolverState when this file last listed all its fields (x86-64, libstdc++): a
 // new field changes it, and then the restart file must gain the field too, or restarts would
 // silently lose it.
-static_assert(sizeof(fem::SolverState) == 568 && sizeof(fem::RigidBodyState) == 192,
+static_assert(sizeof(fem::SolverState) == 584 && sizeof(fem::RigidBodyState) == 192,
               "fem::SolverState changed: write and read its new fields in FemStateFile.cpp");
 
 void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
@@ -52,6 +55,8 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
     for (double v : {e.internal, e.hourglass, e.kinetic, e.externalWork, e.eigenstrainWork, e.damping, e.hourglassDissipation, e.initial}) w.number(v);
     w.number(s.previousKinetic);
     w.number(s.pendingDissipation);
+    w.number(s.calibratedCriticalStep);
+    w.number(s.calibrationElementEstimate);
     core::writeFileAtomically(file, w.bytes());
 }
 
@@ -66,7 +71,10 @@ fem::SolverState readFemState(const std::filesystem::path& file)
 
 fem::SolverState parseFemState(const std::string& bytes, const std::string& file)
 {
-    if (bytes.compare(0, sizeof magic - 1, magic) != 0) throw core::InputError({file, 0}, "", "not a softgrain fem.state file of version 2 (written by another version?)");
+    static_assert(sizeof magic == sizeof magicVersion2);
+    const bool version2 = bytes.compare(0, sizeof magicVersion2 - 1, magicVersion2) == 0;
+    if (!version2 && bytes.compare(0, sizeof magic - 1, magic) != 0)
+        throw core::InputError({file, 0}, "", "not a softgrain fem.state file of version 2 or 3 (written by another version?)");
     Reader r(bytes.substr(sizeof magic - 1), file);
     fem::SolverState s;
     s.time = r.number();
@@ -99,6 +107,11 @@ fem::SolverState parseFemState(const std::string& bytes, const std::string& file
     for (double* v : {&e.internal, &e.hourglass, &e.kinetic, &e.externalWork, &e.eigenstrainWork, &e.damping, &e.hourglassDissipation, &e.initial}) *v = r.number();
     s.previousKinetic = r.number();
     s.pendingDissipation = r.number();
+    if (!version2) {
+        s.calibratedCriticalStep = r.number();
+        s.calibrationElementEstimate = r.number();
+        if (!(s.calibratedCriticalStep >= 0 && s.calibrationElementEstimate >= 0)) throw r.error("a negative or NaN critical-step calibration");
+    }
     r.requireEnd();
     return s;
 }

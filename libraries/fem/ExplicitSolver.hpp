@@ -71,6 +71,9 @@ struct SolverState {
     EnergyAccount energy;
     double previousKinetic = 0;
     double pendingDissipation = 0;   // kinetic damping: stopped at t_n, booked at t_(n+1)
+    // criticalTimeStep()'s last power-iteration limit and the element estimate it was made with
+    // (0: none yet). Part of the state so that a restarted run takes the uninterrupted run's steps.
+    double calibratedCriticalStep = 0, calibrationElementEstimate = 0;
 };
 
 class ExplicitSolver {
@@ -155,6 +158,9 @@ public:
     // deformation at the cost of one element sweep per call and a power iteration per 10 % change.
     double criticalTimeStep() const;
     double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStep(); }
+    // How many power iterations criticalTimeStep() has run in this solver (each two force
+    // evaluations per iteration): the cost of following the deformation.
+    int calibrationCount() const { return calibrationCount_; }
 
     // The energy the one-point element's hourglass modes would store under the physical
     // stabilisation (stiffness, coefficient 1), whatever control the run uses: with physical
@@ -164,7 +170,10 @@ public:
     // that a step leaves. One element sweep (none with physical control).
     double physicalHourglassEnergy() const;
 
-    SolverState saveState() const { return state_; }
+    SolverState saveState() const;
+    // Also restores the eigenstrain of the last force evaluation (which the power iteration
+    // linearises at) and the critical-step calibration; a state without one (0) is calibrated
+    // again at its first criticalTimeStep().
     void restoreState(const SolverState& state);
 
     const SolverOptions& options() const { return options_; }
@@ -242,8 +251,9 @@ private:
     double energyFloor_ = 0;
     double outOfBalance_ = 0, externalNorm_ = 0, kineticGrowth_ = 0;
     // Cache of the power-iteration limit and the element estimate it was computed with; reset
-    // when boundary conditions change.
+    // when boundary conditions change, saved with the state (SolverState).
     mutable double calibratedCriticalStep_ = 0, calibrationElementEstimate_ = 0;
+    mutable int calibrationCount_ = 0;
 };
 
 } // namespace softgrain::fem

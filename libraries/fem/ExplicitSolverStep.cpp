@@ -335,6 +335,14 @@ void ExplicitSolver::step(double dt)
     checkEnergy(dt);
 }
 
+SolverState ExplicitSolver::saveState() const
+{
+    SolverState saved = state_;
+    saved.calibratedCriticalStep = calibratedCriticalStep_;
+    saved.calibrationElementEstimate = calibrationElementEstimate_;
+    return saved;
+}
+
 void ExplicitSolver::restoreState(const SolverState& state)
 {
     if (state.position.size() != mass_.size() || state.elementRotation.size() != mesh_.hexes.size() ||
@@ -346,8 +354,20 @@ void ExplicitSolver::restoreState(const SolverState& state)
     const std::size_t n = mass_.size();
     for (NodalVectors* v : {&state_.previousExternalForce, &state_.previousInternalForce, &state_.previousDampingForce})
         if (v->size() != n) *v = NodalVectors(n);
+    const bool carriesEigenstrain = state_.previousEigenstrain.size() == mesh_.hexes.size();
     for (auto* v : {&state_.eigenstrainSensitivity, &state_.previousEigenstrain})
         if (v->size() != mesh_.hexes.size()) v->assign(mesh_.hexes.size(), 0.0);
+    // The eigenstrain of the last force evaluation, as the uninterrupted solver holds it: the
+    // power iteration linearises the mesh with it (with none, a shrunk membrane was linearised
+    // as if compressed by its eigenstrain, and its step came out 1.25x the exact limit).
+    for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
+        const int h = eigenstrainOfElement_[e];
+        elementEigenstrain_[e] = carriesEigenstrain ? state_.previousEigenstrain[e]
+                                                    : (h >= 0 ? eigenstrainHistories_[h].strainAt(state_.time) : 0.0);
+    }
+    calibratedCriticalStep_ = state.calibratedCriticalStep;
+    calibrationElementEstimate_ = state.calibrationElementEstimate;
+    if (!(calibratedCriticalStep_ > 0 && calibrationElementEstimate_ > 0)) calibratedCriticalStep_ = calibrationElementEstimate_ = 0;
 }
 
 } // namespace softgrain::fem

@@ -78,6 +78,7 @@ double ExplicitSolver::criticalTimeStep() const
     if (calibratedCriticalStep_ == 0 || moved) {
         calibratedCriticalStep_ = criticalTimeStepByPowerIteration();
         calibrationElementEstimate_ = elementEstimate;
+        ++calibrationCount_;
     }
     return calibratedCriticalStep_ * elementEstimate / calibrationElementEstimate_;
 }

@@ -58,5 +58,59 @@ TEST(Restart, SaveAndRestoreContinuesIdentically)
     EXPECT_EQ(solver.energy().externalWork, straight.energy.externalWork);
 }
 
+// A block shrinking freely under an eigenstrain ramp (eps = -0.3 in 0.05 s), stepped at
+// stableTimeStep(), stopped at 0.035 s: shrunk by more than a fifth, so its element estimate has
+// risen by more than a tenth (1/sqrt(1 + eps)) and the step has been calibrated again since the start.
+class RestartUnderEigenstrain : public ::testing::Test {
+protected:
+    ExplicitSolver makeSolver() const
+    {
+        SolverOptions options;
+        options.density = 1000;
+        options.adaptiveDamping = true;
+        ExplicitSolver solver(block, NeoHookean::fromShearAndPoisson(4.81e4, 0.45), options);
+        testing::holdBySymmetryPlanesAndSwell(solver, block, EigenstrainHistory{rampLawByName("smoothStep"), -0.3, 0.0, 0.05});
+        return solver;
+    }
+    void SetUp() override
+    {
+        const double estimateAtStart = straight.elementTimeStepEstimate();
+        while (straight.time() < 0.035) straight.step(straight.stableTimeStep());
+        ASSERT_GT(straight.elementTimeStepEstimate() / estimateAtStart, 1.1);
+        ASSERT_GE(straight.calibrationCount(), 2);
+        stopped = straight.saveState();
+    }
+    const mesh::HexMesh block = mesh::boxMesh({0, 0, 0}, {0.02, 0.01, 0.005}, {4, 2, 2});
+    ExplicitSolver straight = makeSolver();
+    SolverState stopped;
+};
+
+// A restored solver linearises the mesh at the restored eigenstrain, as the uninterrupted one
+// does. It used to keep its own (none, in a new solver): the shrunk block was linearised as if
+// compressed by its eigenstrain and its critical step came out 1.25x the exact limit, so a
+// restart from this state stopped 0.003 s later on the energy balance (an unstable step).
+TEST_F(RestartUnderEigenstrain, RestoredSolverLinearisesAtTheRestoredEigenstrain)
+{
+    ExplicitSolver restarted = makeSolver();
+    restarted.restoreState(stopped);
+    EXPECT_EQ(restarted.criticalTimeStepByPowerIteration(), straight.criticalTimeStepByPowerIteration());
+}
+
+// Stopped and restarted, the run takes the same steps as one never stopped: the critical-step
+// calibration is part of the saved state (a restart calibrated again at the restart state, and
+// its steps differed from the uninterrupted run's).
+TEST_F(RestartUnderEigenstrain, RestartAfterARecalibrationTakesTheSameSteps)
+{
+    while (straight.time() < 0.1) straight.step(straight.stableTimeStep());
+
+    ExplicitSolver restarted = makeSolver();
+    restarted.restoreState(stopped);
+    while (restarted.time() < 0.1) restarted.step(restarted.stableTimeStep());
+    EXPECT_EQ(restarted.saveState().stepCount, straight.saveState().stepCount);
+    EXPECT_EQ(restarted.time(), straight.time());
+    EXPECT_TRUE(restarted.positions().x == straight.positions().x && restarted.positions().y == straight.positions().y &&
+                restarted.positions().z == straight.positions().z);
+}
+
 } // namespace
 } // namespace softgrain::fem

@@ -57,6 +57,19 @@ TEST(StateFileReaders, SeedsAreCompleteFilesOfTheirKinds)
     EXPECT_EQ(fem.position.size(), 2u);
     EXPECT_EQ(fem.stepCount, 12500);
     EXPECT_EQ(fem.rigidBodies.size(), 1u);
+    EXPECT_EQ(fem.calibratedCriticalStep, 1.2e-5);
+    EXPECT_EQ(fem.calibrationElementEstimate, 1.3e-5);
+}
+
+// Version 2 (before the critical-step calibration was saved) still reads: no calibration, so the
+// restart calibrates again at its state.
+TEST(StateFileReaders, FemStateOfVersion2ReadsWithoutACalibration)
+{
+    const auto fem = coupling::parseFemState(bytesOf(seeds / "fem-version2.state"), "fem.state");
+    EXPECT_EQ(fem.position.size(), 2u);
+    EXPECT_EQ(fem.pendingDissipation, 0.0);
+    EXPECT_EQ(fem.calibratedCriticalStep, 0.0);
+    EXPECT_EQ(fem.calibrationElementEstimate, 0.0);
 }
 
 // Found by fuzzParticles: the arrays of a state without particles (the pneumatic tutorial's empty
@@ -78,12 +91,16 @@ TEST(StateFileReaders, LongRunStepCountRoundTrips)
     state.stepCount = 1'000'000'000;
     state.position = fem::NodalVectors(2);
     state.velocity = fem::NodalVectors(2);
+    state.calibratedCriticalStep = 1.5e-5;
+    state.calibrationElementEstimate = 1.7e-5;
     const auto file = std::filesystem::temp_directory_path() / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".fem.state");
     coupling::writeFemState(file, state);
     const auto back = coupling::readFemState(file);
     std::filesystem::remove(file);
     EXPECT_EQ(back.stepCount, 1'000'000'000);
     EXPECT_EQ(back.position.size(), 2u);
+    EXPECT_EQ(back.calibratedCriticalStep, 1.5e-5);
+    EXPECT_EQ(back.calibrationElementEstimate, 1.7e-5);
 }
 
 TEST(StateFileReaders, IndexBeyondIntIsAnInputErrorNotAConversion)

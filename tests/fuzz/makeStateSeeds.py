@@ -53,8 +53,8 @@ def dem_state():
     return out
 
 
-def fem_state():
-    out = b"softgrain fem.state 2\n" + doubles(0.125, 1e-5) + length(12500)   # time step stepCount
+def fem_state(version=3):
+    out = f"softgrain fem.state {version}\n".encode() + doubles(0.125, 1e-5) + length(12500)   # time step stepCount
     nodes = 2
     for _ in range(5):                                                         # five nodal vectors
         for axis in range(3):
@@ -65,6 +65,8 @@ def fem_state():
     out += length(1) + doubles(0, 0, -0.05) + doubles(1, 0, 0, 0, 1, 0, 0, 0, 1) + doubles(*[0] * 12)
     out += doubles(*[0.1 * k for k in range(8)])                               # energy account
     out += doubles(1e-4, 0)                                                    # kinetic, pending
+    if version >= 3:
+        out += doubles(1.2e-5, 1.3e-5)                                         # step calibration
     return out
 
 
@@ -79,6 +81,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     for name, data in [("particles", particles_text()), ("membrane", membrane_text()),
                        ("dem.state", dem_state()), ("fem.state", fem_state()),
+                       ("fem-version2.state", fem_state(version=2)),
                        ("regression-empty-dem.state", empty_dem_state())]:
         (out / name).write_bytes(data)
 

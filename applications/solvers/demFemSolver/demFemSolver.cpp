@@ -290,6 +290,8 @@ int main(int argc, char* argv[])
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::printf("\nEnd: t = %g s after %lld FEM and %lld DEM steps in %s wall time\n", solver.time(), static_cast<long long>(solver.cycles()),
                     static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());
+        std::printf("Membrane critical step calibrated %d times (power iterations of 50 x 2 force evaluations)\n",
+                    solver.fem().calibrationCount());
         return 0;
     });
 }

@@ -6,6 +6,7 @@
   faults.py --app NAME=PATH ... secondSolverRefused WORK
   faults.py --app NAME=PATH ... fullDisk            WORK   (skips, exit 77, without a tmpfs)
   faults.py --app NAME=PATH ... existingResults     WORK
+  faults.py --app NAME=PATH ... restartMatchesUninterrupted WORK
 
 sigtermRestart: SIGTERM while the solver is in its time loop makes it write the current state
     as a complete time directory and exit 0; `demFemSolver -latestTime` then starts from that
@@ -17,6 +18,10 @@ secondSolverRefused: while one solver holds the case lock, a second one on the s
 fullDisk: the case on a small tmpfs that is full but for less room than one time directory: the
     solver stops with a non-zero exit and a message saying the disk may be full, the last good
     time directory is untouched (same bytes), and no half-written directory is left visible.
+restartMatchesUninterrupted: a run stopped at its first time directory and continued with
+    -latestTime ends with the same bytes in every file of its last time directory as a run never
+    stopped (the actuation shortens the membrane's step three times on the way: the restart
+    must take the same steps; it did not while the critical-step calibration was not saved).
 existingResults: a second run from the start time over a case that has later time directories
     exits 1 naming them and the options and changes nothing; -latestTime continues from the
     latest one; -overwrite removes them (also those the new run does not write again) and runs.
@@ -147,6 +152,36 @@ def sigterm_restart(apps: dict, work: Path) -> None:
     latest = time_directories(case)[-1]
     check(float(latest) > float(name), f"-latestTime: wrote a later time directory ({latest})")
     check_complete(case, latest, 16)
+
+
+def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
+    cases = {}
+    for name in ("uninterrupted", "restarted"):
+        case = work / ("restartMatches-" + name)
+        make_case(apps, case, "0.03", "0.015")
+        # A fast ramp, so that the membrane's stable step falls (and is recalibrated) before 0.015 s.
+        rel.set_value("constant/actuationProperties", "actuationTime", "0.02")(case)
+        cases[name] = case
+    straight = subprocess.run([apps["demFemSolver"], "-case", str(cases["uninterrupted"])], capture_output=True, text=True, timeout=GUARD)
+    print(straight.stdout[-1500:], straight.stderr)
+    check(straight.returncode == 0, f"uninterrupted run: exit status 0 (got {straight.returncode})")
+    shortened = straight.stdout.count("Time steps shortened")
+    check(shortened >= 2, f"the uninterrupted run shortens its step on the way ({shortened} times)")
+    case = cases["restarted"]
+    rel.set_value(rel.CONTROL, "endTime", "0.015")(case)
+    first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    print(first.stdout[-800:], first.stderr)
+    check(first.returncode == 0, f"first half: exit status 0 (got {first.returncode})")
+    rel.set_value(rel.CONTROL, "endTime", "0.03")(case)
+    second = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    print(second.stdout[-1500:], second.stderr)
+    check(second.returncode == 0, f"-latestTime: exit status 0 (got {second.returncode})")
+    check("Starting from time 0.015:" in second.stdout, "-latestTime: starts from 0.015")
+    last = time_directories(cases["uninterrupted"])[-1]
+    check(time_directories(case)[-1] == last, f"both runs end in time directory {last}")
+    for f in sorted(p.name for p in (cases["uninterrupted"] / last).iterdir()):
+        a, b = (cases["uninterrupted"] / last / f).read_bytes(), (case / last / f).read_bytes()
+        check(a == b, f"{last}/{f}: the same bytes after the restart as without it ({len(a)} and {len(b)} bytes)")
 
 
 def second_solver_refused(apps: dict, work: Path) -> None:
@@ -337,7 +372,8 @@ def main(argv: list[str]) -> int:
     work = Path(argv[1])
     work.mkdir(parents=True, exist_ok=True)
     {"sigtermRestart": sigterm_restart, "sigkillRestart": sigkill_restart, "secondSolverRefused": second_solver_refused,
-     "fullDisk": full_disk, "existingResults": existing_results}[argv[0]](apps, work)
+     "fullDisk": full_disk, "existingResults": existing_results,
+     "restartMatchesUninterrupted": restart_matches_uninterrupted}[argv[0]](apps, work)
     print("OK")
     return 0
 

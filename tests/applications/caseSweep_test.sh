@@ -27,4 +27,23 @@ grep -q "exists" "$work/refusal"
 caseSweep -template "$work/template" -table "$work/table" -out "$work/slurm" -slurm -run "$run"
 bash -n "$work/slurm/sweep.slurm"
 grep -q "^#SBATCH --array=1-3" "$work/slurm/sweep.slurm"
+# A TERM to caseSweep stops its running variants too (each runs as its own process group) and
+# waits for them; it exits 143.
+cat > "$work/slowTable" <<'TABLE'
+name   system/gripperMeshDict:L
+a      0.048
+b      0.068
+TABLE
+caseSweep -template "$work/template" -table "$work/slowTable" -out "$work/stopped" -jobs 2 -run 'sleep 300' > "$work/stopped.log" 2>&1 &
+sweep=$!
+for ((i = 0; i < 200; ++i)); do [ -f "$work/stopped/a/.caseSweep.pid" ] && [ -f "$work/stopped/b/.caseSweep.pid" ] && break; sleep 0.1; done
+groups=("$(cat "$work/stopped/a/.caseSweep.pid")" "$(cat "$work/stopped/b/.caseSweep.pid")")
+kill -0 -- "-${groups[0]}" && kill -0 -- "-${groups[1]}"   # both variants are running
+kill -TERM "$sweep"
+status=0; wait "$sweep" || status=$?
+[ "$status" -eq 143 ] || { echo "caseSweep exited $status on SIGTERM, expected 143"; cat "$work/stopped.log"; exit 1; }
+for g in "${groups[@]}"; do
+    if kill -0 -- "-$g" 2> /dev/null; then echo "variant group $g still runs after caseSweep stopped"; kill -KILL -- "-$g"; exit 1; fi
+done
+grep -q "stopped by SIGTERM; sent TERM to the 2 running variants" "$work/stopped.log"
 echo "caseSweep: OK"

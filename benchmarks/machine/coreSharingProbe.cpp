@@ -1,11 +1,11 @@
 // coreSharingProbe: do this machine's cores share their execution units or their memory path?
 //
-//   g++ -O2 -march=native -fopenmp benchmarks/machine/coreSharingProbe.cpp -o coreSharingProbe
+//   g++ -O2 -march=native -fopenmp -I/usr/include/eigen3 benchmarks/machine/coreSharingProbe.cpp -o coreSharingProbe
 //   OMP_WAIT_POLICY=passive ./coreSharingProbe        (on an otherwise idle machine)
 //
 // Runs the same work per thread on 1 thread and on 2 threads at once and prints the throughput
 // ratio (2 threads / 1 thread; 2.0 = two independent cores) of five kernels:
-//   1. independent fused multiply-adds in registers, enough of them to keep the FP units busy
+//   1. independent multiply-adds in registers, enough of them to keep the FP units busy
 //      (throughput-bound: two hyperthreads of one physical core share the units and give ~1.0;
 //      two cores give ~2.0),
 //   2. a dependent chain of square roots and divisions (latency-bound: even two hyperthreads of
@@ -17,7 +17,8 @@
 //      whatever their memory path; ~1.0 on two hyperthreads, which share the load/store units).
 // A DEM force sweep mixes kernels 2 to 4. A virtual machine's "2 cores" may be two hyperthreads
 // of one host core, which lscpu and /sys inside the guest do not show; kernels 1 and 5 do.
-// Measured here (docs/performance-dem.md, 18 Dec 2026): 1.12, 1.97, 0.87-1.10, 0.82-1.00, 0.88-0.99.
+// Measured here (docs/performance-dem.md, 18 Dec 2026): 1.12-1.13, 1.92-1.98, 0.87-1.10, 0.80-1.00, 0.88-0.99.
+#include <Eigen/Core>
 #include <omp.h>
 
 #include <chrono>
@@ -29,19 +30,21 @@ namespace {
 
 double fmaThroughput(long iterations)
 {
-    // 64 independent accumulators (sixteen vectors of four doubles), more than the FMA units'
+    // Twelve independent accumulators of four doubles in registers, more than the FMA units'
     // latency times their count, so that the loop is bound by their throughput: two hyperthreads
-    // of one core then share it (with 16 accumulators one thread leaves half the slots free,
-    // and a second thread on the same core fills them).
-    double a[64];
-    for (int k = 0; k < 64; ++k) a[k] = 1.0 + 1e-3 * k;
-    const double x = 0.999999, y = 1e-7;
-    for (long i = 0; i < iterations; ++i)
-#pragma omp simd
-        for (int k = 0; k < 64; ++k) a[k] = a[k] * x + y;
-    double sum = 0;
-    for (double v : a) sum += v;
-    return sum;
+    // of one core then share it. (Kept in locals: an array of accumulators is kept in memory by
+    // the compiler, and the loop is then bound by the store unit instead.)
+    using V = Eigen::Array4d;
+    V a0 = V::Constant(1.00), a1 = V::Constant(1.01), a2 = V::Constant(1.02), a3 = V::Constant(1.03);
+    V a4 = V::Constant(1.04), a5 = V::Constant(1.05), a6 = V::Constant(1.06), a7 = V::Constant(1.07);
+    V a8 = V::Constant(1.08), a9 = V::Constant(1.09), a10 = V::Constant(1.10), a11 = V::Constant(1.11);
+    const V x = V::Constant(0.999999), y = V::Constant(1e-7);
+    for (long i = 0; i < iterations; ++i) {
+        a0 = a0 * x + y; a1 = a1 * x + y; a2 = a2 * x + y; a3 = a3 * x + y;
+        a4 = a4 * x + y; a5 = a5 * x + y; a6 = a6 * x + y; a7 = a7 * x + y;
+        a8 = a8 * x + y; a9 = a9 * x + y; a10 = a10 * x + y; a11 = a11 * x + y;
+    }
+    return (a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7 + a8 + a9 + a10 + a11).sum();
 }
 
 double latencyChain(long iterations)
@@ -95,7 +98,7 @@ void report(const char* name, Body body)
 int main()
 {
     std::printf("coreSharingProbe: %d threads available; ratio 2.0 = two independent cores\n", omp_get_max_threads());
-    report("1. independent FMAs (FP units)", [](int) { return fmaThroughput(50'000'000); });
+    report("1. independent FMAs (FP units)", [](int) { return fmaThroughput(100'000'000); });
     report("2. sqrt/division chain (latency)", [](int) { return latencyChain(40'000'000); });
     std::vector<std::vector<double>> arrays(2, std::vector<double>(8'000'000, 1.0)); // 64 MB each
     report("3. stream, 64 MB per thread", [&](int t) { return stream(arrays[t], 10); });

@@ -1,5 +1,6 @@
 #include "coupling/FemStateFile.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -12,7 +13,8 @@
 namespace softgrain::coupling {
 namespace {
 
-// Version 3 added the critical-step calibration at the end; version 2 files (without it) still
+// Version 3 added the critical-step calibration at the end (the limit, the element estimate it was
+// made with, the fingerprint of the model it was made for); version 2 files (without it) still
 // read, and their restart calibrates the step again at the restart state.
 constexpr char magic[] = "softgrain fem.state 3\n";
 constexpr char magicVersion2[] = "softgrain fem.state 2\n";
@@ -22,7 +24,7 @@ constexpr char magicVersion2[] = "softgrain fem.state 2\n";
 // The size of fem::SolverState when this file last listed all its fields (x86-64, libstdc++): a
 // new field changes it, and then the restart file must gain the field too, or restarts would
 // silently lose it.
-static_assert(sizeof(fem::SolverState) == 584 && sizeof(fem::RigidBodyState) == 192,
+static_assert(sizeof(fem::SolverState) == 592 && sizeof(fem::RigidBodyState) == 192,
               "fem::SolverState changed: write and read its new fields in FemStateFile.cpp");
 
 void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
@@ -57,6 +59,7 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
     w.number(s.pendingDissipation);
     w.number(s.calibratedCriticalStep);
     w.number(s.calibrationElementEstimate);
+    w.word(s.calibrationModel);
     core::writeFileAtomically(file, w.bytes());
 }
 
@@ -110,7 +113,11 @@ fem::SolverState parseFemState(const std::string& bytes, const std::string& file
     if (!version2) {
         s.calibratedCriticalStep = r.number();
         s.calibrationElementEstimate = r.number();
-        if (!(s.calibratedCriticalStep >= 0 && s.calibrationElementEstimate >= 0)) throw r.error("a negative or NaN critical-step calibration");
+        s.calibrationModel = r.word();
+        const auto valid = [](double v) { return std::isfinite(v) && v >= 0; };
+        if (!valid(s.calibratedCriticalStep) || !valid(s.calibrationElementEstimate) ||
+            (s.calibratedCriticalStep > 0) != (s.calibrationElementEstimate > 0))
+            throw r.error("a critical-step calibration that is negative, not finite or half missing");
     }
     r.requireEnd();
     return s;

@@ -72,8 +72,11 @@ struct SolverState {
     double previousKinetic = 0;
     double pendingDissipation = 0;   // kinetic damping: stopped at t_n, booked at t_(n+1)
     // criticalTimeStep()'s last power-iteration limit and the element estimate it was made with
-    // (0: none yet). Part of the state so that a restarted run takes the uninterrupted run's steps.
+    // (0: none yet), and a fingerprint of the model it was made for (masses, constraints, ties,
+    // material, formulation). Part of the state so that a restarted run takes the uninterrupted
+    // run's steps; a restart whose model differs calibrates again.
     double calibratedCriticalStep = 0, calibrationElementEstimate = 0;
+    std::uint64_t calibrationModel = 0;
 };
 
 class ExplicitSolver {
@@ -158,8 +161,8 @@ public:
     // deformation at the cost of one element sweep per call and a power iteration per 10 % change.
     double criticalTimeStep() const;
     double stableTimeStep() const { return options_.timeStepSafetyFactor * criticalTimeStep(); }
-    // How many power iterations criticalTimeStep() has run in this solver (each two force
-    // evaluations per iteration): the cost of following the deformation.
+    // How many times criticalTimeStep() has calibrated in this solver (each a power iteration of
+    // 50 iterations of two force evaluations): the cost of following the deformation.
     int calibrationCount() const { return calibrationCount_; }
 
     // The energy the one-point element's hourglass modes would store under the physical
@@ -172,9 +175,11 @@ public:
 
     SolverState saveState() const;
     // Also restores the eigenstrain of the last force evaluation (which the power iteration
-    // linearises at) and the critical-step calibration; a state without one (0) is calibrated
-    // again at its first criticalTimeStep().
+    // linearises at) and the critical-step calibration if it was made for this model (the same
+    // masses, constraints, ties, material and formulation; modelFingerprint()); otherwise, or for
+    // a state without one (0), the step is calibrated again at the first criticalTimeStep().
     void restoreState(const SolverState& state);
+    std::uint64_t modelFingerprint() const;
 
     const SolverOptions& options() const { return options_; }
     double currentDampingCoefficient() const { return dampingCoefficient(); }

@@ -340,7 +340,27 @@ SolverState ExplicitSolver::saveState() const
     SolverState saved = state_;
     saved.calibratedCriticalStep = calibratedCriticalStep_;
     saved.calibrationElementEstimate = calibrationElementEstimate_;
+    saved.calibrationModel = calibratedCriticalStep_ > 0 ? modelFingerprint() : 0;
     return saved;
+}
+
+std::uint64_t ExplicitSolver::modelFingerprint() const
+{
+    // FNV-1a over what the linearised mesh's highest frequency depends on besides the current
+    // configuration: the lumped masses (density and mass scaling), which components are held,
+    // which nodes are tied to rigid bodies, the material's moduli and the element formulation.
+    std::uint64_t hash = 14695981039346656037ull;
+    const auto add = [&hash](const void* data, std::size_t bytes) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
+    };
+    add(mass_.data(), mass_.size() * sizeof(double));
+    add(constrained_.data(), constrained_.size());
+    add(bodyOfNode_.data(), bodyOfNode_.size() * sizeof(std::int32_t));
+    for (const double v : {moduli_.young, moduli_.poisson, moduli_.shear, moduli_.bulk, options_.hourglass.coefficient}) add(&v, sizeof v);
+    for (const int v : {static_cast<int>(options_.formulation), static_cast<int>(options_.hourglass.type), static_cast<int>(material_.index())})
+        add(&v, sizeof v);
+    return hash;
 }
 
 void ExplicitSolver::restoreState(const SolverState& state)
@@ -365,9 +385,13 @@ void ExplicitSolver::restoreState(const SolverState& state)
         elementEigenstrain_[e] = carriesEigenstrain ? state_.previousEigenstrain[e]
                                                     : (h >= 0 ? eigenstrainHistories_[h].strainAt(state_.time) : 0.0);
     }
-    calibratedCriticalStep_ = state.calibratedCriticalStep;
-    calibrationElementEstimate_ = state.calibrationElementEstimate;
-    if (!(calibratedCriticalStep_ > 0 && calibrationElementEstimate_ > 0)) calibratedCriticalStep_ = calibrationElementEstimate_ = 0;
+    // The saved calibration, if it was made for this model; a restart into an edited case (other
+    // constraints, mass scaling or material) calibrates again.
+    const bool calibrationHolds = std::isfinite(state.calibratedCriticalStep) && state.calibratedCriticalStep > 0 &&
+                                  std::isfinite(state.calibrationElementEstimate) && state.calibrationElementEstimate > 0 &&
+                                  state.calibrationModel == modelFingerprint();
+    calibratedCriticalStep_ = calibrationHolds ? state.calibratedCriticalStep : 0;
+    calibrationElementEstimate_ = calibrationHolds ? state.calibrationElementEstimate : 0;
 }
 
 } // namespace softgrain::fem

@@ -27,14 +27,17 @@ grep -q "exists" "$work/refusal"
 caseSweep -template "$work/template" -table "$work/table" -out "$work/slurm" -slurm -run "$run"
 bash -n "$work/slurm/sweep.slurm"
 grep -q "^#SBATCH --array=1-3" "$work/slurm/sweep.slurm"
-# A TERM to caseSweep stops its running variants too (each runs as its own process group) and
-# waits for them; it exits 143.
+# A TERM to caseSweep stops its running variants too (each runs as its own process group), waits
+# for them to finish stopping (each takes a second here, as a solver writing its state would) and
+# starts no further variant; it exits 143.
 cat > "$work/slowTable" <<'TABLE'
 name   system/gripperMeshDict:L
 a      0.048
 b      0.068
+c      0.088
 TABLE
-caseSweep -template "$work/template" -table "$work/slowTable" -out "$work/stopped" -jobs 2 -run 'sleep 300' > "$work/stopped.log" 2>&1 &
+slowRun='trap "sleep 1; touch stoppedCleanly; exit 0" TERM; sleep 300 & wait'
+caseSweep -template "$work/template" -table "$work/slowTable" -out "$work/stopped" -jobs 2 -run "$slowRun" > "$work/stopped.log" 2>&1 &
 sweep=$!
 for ((i = 0; i < 200; ++i)); do [ -f "$work/stopped/a/.caseSweep.pid" ] && [ -f "$work/stopped/b/.caseSweep.pid" ] && break; sleep 0.1; done
 groups=("$(cat "$work/stopped/a/.caseSweep.pid")" "$(cat "$work/stopped/b/.caseSweep.pid")")
@@ -45,5 +48,7 @@ status=0; wait "$sweep" || status=$?
 for g in "${groups[@]}"; do
     if kill -0 -- "-$g" 2> /dev/null; then echo "variant group $g still runs after caseSweep stopped"; kill -KILL -- "-$g"; exit 1; fi
 done
+for v in a b; do [ -f "$work/stopped/$v/stoppedCleanly" ] || { echo "caseSweep did not wait for variant $v to stop"; exit 1; }; done
+[ ! -e "$work/stopped/c/log.caseSweep" ] || { echo "variant c started after caseSweep was stopped"; exit 1; }
 grep -q "stopped by SIGTERM; sent TERM to the 2 running variants" "$work/stopped.log"
 echo "caseSweep: OK"

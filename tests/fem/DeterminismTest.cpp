@@ -63,10 +63,10 @@ TEST(Restart, SaveAndRestoreContinuesIdentically)
 // risen by more than a tenth (1/sqrt(1 + eps)) and the step has been calibrated again since the start.
 class RestartUnderEigenstrain : public ::testing::Test {
 protected:
-    ExplicitSolver makeSolver() const
+    ExplicitSolver makeSolver(double density = 1000) const
     {
         SolverOptions options;
-        options.density = 1000;
+        options.density = density;
         options.adaptiveDamping = true;
         ExplicitSolver solver(block, NeoHookean::fromShearAndPoisson(4.81e4, 0.45), options);
         testing::holdBySymmetryPlanesAndSwell(solver, block, EigenstrainHistory{rampLawByName("smoothStep"), -0.3, 0.0, 0.05});
@@ -110,6 +110,21 @@ TEST_F(RestartUnderEigenstrain, RestartAfterARecalibrationTakesTheSameSteps)
     EXPECT_EQ(restarted.time(), straight.time());
     EXPECT_TRUE(restarted.positions().x == straight.positions().x && restarted.positions().y == straight.positions().y &&
                 restarted.positions().z == straight.positions().z);
+}
+
+// The saved calibration belongs to its model: restored into a solver whose masses differ (here
+// twice the density, as a restart with another mass scaling would have), it is not used, and the
+// step is calibrated again for the new model instead of scaled from the old one's.
+TEST_F(RestartUnderEigenstrain, RestartIntoAnotherModelCalibratesAgain)
+{
+    ExplicitSolver heavier = makeSolver(2000);
+    heavier.restoreState(stopped);
+    EXPECT_EQ(heavier.criticalTimeStep(), heavier.criticalTimeStepByPowerIteration());
+    EXPECT_EQ(heavier.calibrationCount(), 1);
+    ExplicitSolver same = makeSolver();
+    same.restoreState(stopped);
+    EXPECT_EQ(same.criticalTimeStep(), straight.criticalTimeStep());
+    EXPECT_EQ(same.calibrationCount(), 0);
 }
 
 } // namespace

@@ -59,6 +59,7 @@ TEST(StateFileReaders, SeedsAreCompleteFilesOfTheirKinds)
     EXPECT_EQ(fem.rigidBodies.size(), 1u);
     EXPECT_EQ(fem.calibratedCriticalStep, 1.2e-5);
     EXPECT_EQ(fem.calibrationElementEstimate, 1.3e-5);
+    EXPECT_EQ(fem.calibrationModel, 0x1234u);
 }
 
 // Version 2 (before the critical-step calibration was saved) still reads: no calibration, so the
@@ -67,7 +68,7 @@ TEST(StateFileReaders, FemStateOfVersion2ReadsWithoutACalibration)
 {
     const auto fem = coupling::parseFemState(bytesOf(seeds / "fem-version2.state"), "fem.state");
     EXPECT_EQ(fem.position.size(), 2u);
-    EXPECT_EQ(fem.pendingDissipation, 0.0);
+    EXPECT_EQ(fem.previousKinetic, 1e-4);   // read up to its last field
     EXPECT_EQ(fem.calibratedCriticalStep, 0.0);
     EXPECT_EQ(fem.calibrationElementEstimate, 0.0);
 }
@@ -93,6 +94,7 @@ TEST(StateFileReaders, LongRunStepCountRoundTrips)
     state.velocity = fem::NodalVectors(2);
     state.calibratedCriticalStep = 1.5e-5;
     state.calibrationElementEstimate = 1.7e-5;
+    state.calibrationModel = 0xfedcba9876543210u;
     const auto file = std::filesystem::temp_directory_path() / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".fem.state");
     coupling::writeFemState(file, state);
     const auto back = coupling::readFemState(file);
@@ -101,6 +103,24 @@ TEST(StateFileReaders, LongRunStepCountRoundTrips)
     EXPECT_EQ(back.position.size(), 2u);
     EXPECT_EQ(back.calibratedCriticalStep, 1.5e-5);
     EXPECT_EQ(back.calibrationElementEstimate, 1.7e-5);
+    EXPECT_EQ(back.calibrationModel, 0xfedcba9876543210u);
+}
+
+TEST(StateFileReaders, FemStateWithAnInvalidCalibrationIsCorrupt)
+{
+    // An infinite limit would pass for a calibration and be reported later as a collapsed element.
+    for (const auto& [step, estimate] : {std::pair{std::numeric_limits<double>::infinity(), 1e-5}, std::pair{1e-5, 0.0}, std::pair{-1e-5, 1e-5}}) {
+        fem::SolverState state;
+        state.position = fem::NodalVectors(2);
+        state.velocity = fem::NodalVectors(2);
+        state.calibratedCriticalStep = step;
+        state.calibrationElementEstimate = estimate;
+        const auto file = std::filesystem::temp_directory_path() / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-calibration.fem.state");
+        coupling::writeFemState(file, state);
+        const auto message = inputError([&] { (void)coupling::readFemState(file); });
+        std::filesystem::remove(file);
+        EXPECT_NE(message.find("critical-step calibration"), std::string::npos) << step << " " << estimate << ": " << message;
+    }
 }
 
 TEST(StateFileReaders, IndexBeyondIntIsAnInputErrorNotAConversion)

@@ -66,7 +66,7 @@ def fem_state(version=3):
     out += doubles(*[0.1 * k for k in range(8)])                               # energy account
     out += doubles(1e-4, 0)                                                    # kinetic, pending
     if version >= 3:
-        out += doubles(1.2e-5, 1.3e-5)                                         # step calibration
+        out += doubles(1.2e-5, 1.3e-5) + length(0x1234)                        # step calibration, model
     return out
 
 

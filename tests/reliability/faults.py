@@ -172,6 +172,7 @@ def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
     first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
     print(first.stdout[-800:], first.stderr)
     check(first.returncode == 0, f"first half: exit status 0 (got {first.returncode})")
+    check("Time steps shortened" in first.stdout, "the first half shortens (recalibrates) its step before the stop")
     rel.set_value(rel.CONTROL, "endTime", "0.03")(case)
     second = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
     print(second.stdout[-1500:], second.stderr)

@@ -218,6 +218,7 @@ private:
     void elementLoop(const MaterialModel& material, const NodalVectors& x, const NodalVectors& v,
                      std::vector<Eigen::Quaterniond>& rotation, NodalVectors& force, ElementResults* results) const;
     void assembleExternalForces(double time);
+    void setElementEigenstrain(double time);   // each element's eigenstrain from its history
     // Returns the kinetic energy at the half step; kineticAtStep gets it at t_n.
     double advanceRigidBodies(double dtAverage, double dt, bool first, double& kineticAtStep);
     double bodyKineticStoppable(const std::vector<RigidBodyState>& atStart) const;

@@ -154,10 +154,7 @@ void ExplicitSolver::step(double dt)
     const double dtPrevious = first ? 0.0 : state_.previousStep;
 
     // 1. Eigenstrain and internal forces at t_n.
-    for (std::size_t e = 0; e < nElements; ++e) {
-        const int h = eigenstrainOfElement_[e];
-        elementEigenstrain_[e] = h >= 0 ? eigenstrainHistories_[h].strainAt(t) : 0.0;
-    }
+    setElementEigenstrain(t);
     computeInternalForces(state_.position, state_.velocity, state_.elementRotation, internalForce_, &results_);
     checkElements(dt);
     assembleExternalForces(t);
@@ -335,6 +332,14 @@ void ExplicitSolver::step(double dt)
     checkEnergy(dt);
 }
 
+void ExplicitSolver::setElementEigenstrain(double time)
+{
+    for (std::size_t e = 0; e < elementEigenstrain_.size(); ++e) {
+        const int h = eigenstrainOfElement_[e];
+        elementEigenstrain_[e] = h >= 0 ? eigenstrainHistories_[h].strainAt(time) : 0.0;
+    }
+}
+
 SolverState ExplicitSolver::saveState() const
 {
     SolverState saved = state_;
@@ -380,11 +385,10 @@ void ExplicitSolver::restoreState(const SolverState& state)
     // The eigenstrain of the last force evaluation, as the uninterrupted solver holds it: the
     // power iteration linearises the mesh with it (with none, a shrunk membrane was linearised
     // as if compressed by its eigenstrain, and its step came out 1.25x the exact limit).
-    for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
-        const int h = eigenstrainOfElement_[e];
-        elementEigenstrain_[e] = carriesEigenstrain ? state_.previousEigenstrain[e]
-                                                    : (h >= 0 ? eigenstrainHistories_[h].strainAt(state_.time) : 0.0);
-    }
+    if (carriesEigenstrain)
+        elementEigenstrain_ = state_.previousEigenstrain;
+    else
+        setElementEigenstrain(state_.time);
     // The saved calibration, if it was made for this model; a restart into an edited case (other
     // constraints, mass scaling or material) calibrates again.
     const bool calibrationHolds = std::isfinite(state.calibratedCriticalStep) && state.calibratedCriticalStep > 0 &&

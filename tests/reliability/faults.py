@@ -72,6 +72,11 @@ def start_solver(apps: dict, case: Path, *args: str) -> subprocess.Popen:
                             stderr=subprocess.PIPE, text=True)
 
 
+def run_solver(apps: dict, *args: str) -> subprocess.CompletedProcess:
+    """demFemSolver with these arguments, run to its exit; its output captured."""
+    return subprocess.run([apps["demFemSolver"], *args], capture_output=True, text=True, timeout=GUARD)
+
+
 def wait_for_line(process: subprocess.Popen, pattern: str) -> str:
     """Reads the solver's stdout until a line matches; returns what was read."""
     seen = ""
@@ -143,7 +148,7 @@ def sigterm_restart(apps: dict, work: Path) -> None:
     # Restart from it and run a little further.
     rel.set_value(rel.CONTROL, "endTime", repr(float(name) + 0.001))(case)
     rel.set_value(rel.CONTROL, "writeInterval", "0.001")(case)
-    restart = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    restart = run_solver(apps, "-case", str(case), "-latestTime")
     print(restart.stdout[-2000:], restart.stderr)
     check(restart.returncode == 0, f"-latestTime: exit status 0 (got {restart.returncode})")
     check(f"Starting from time {name}:" in restart.stdout, f"-latestTime: starts from {name}")
@@ -162,27 +167,28 @@ def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
         # A fast ramp, so that the membrane's stable step falls (and is recalibrated) before 0.015 s.
         rel.set_value("constant/actuationProperties", "actuationTime", "0.02")(case)
         cases[name] = case
-    straight = subprocess.run([apps["demFemSolver"], "-case", str(cases["uninterrupted"])], capture_output=True, text=True, timeout=GUARD)
+    straight = run_solver(apps, "-case", str(cases["uninterrupted"]))
     print(straight.stdout[-1500:], straight.stderr)
     check(straight.returncode == 0, f"uninterrupted run: exit status 0 (got {straight.returncode})")
     shortened = straight.stdout.count("Time steps shortened")
     check(shortened >= 2, f"the uninterrupted run shortens its step on the way ({shortened} times)")
     case = cases["restarted"]
     rel.set_value(rel.CONTROL, "endTime", "0.015")(case)
-    first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    first = run_solver(apps, "-case", str(case))
     print(first.stdout[-800:], first.stderr)
     check(first.returncode == 0, f"first half: exit status 0 (got {first.returncode})")
     check("Time steps shortened" in first.stdout, "the first half shortens (recalibrates) its step before the stop")
     rel.set_value(rel.CONTROL, "endTime", "0.03")(case)
-    second = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    second = run_solver(apps, "-case", str(case), "-latestTime")
     print(second.stdout[-1500:], second.stderr)
     check(second.returncode == 0, f"-latestTime: exit status 0 (got {second.returncode})")
     check("Starting from time 0.015:" in second.stdout, "-latestTime: starts from 0.015")
     last = time_directories(cases["uninterrupted"])[-1]
     check(time_directories(case)[-1] == last, f"both runs end in time directory {last}")
-    for f in sorted(p.name for p in (cases["uninterrupted"] / last).iterdir()):
-        a, b = (cases["uninterrupted"] / last / f).read_bytes(), (case / last / f).read_bytes()
-        check(a == b, f"{last}/{f}: the same bytes after the restart as without it ({len(a)} and {len(b)} bytes)")
+    straightFiles, restartedFiles = digest(cases["uninterrupted"] / last), digest(case / last)
+    check(straightFiles.keys() == restartedFiles.keys(), f"{last}/ holds the same files after the restart as without it")
+    for f in straightFiles:
+        check(straightFiles[f] == restartedFiles[f], f"{last}/{f}: the same bytes after the restart as without it")
 
 
 def second_solver_refused(apps: dict, work: Path) -> None:
@@ -191,7 +197,7 @@ def second_solver_refused(apps: dict, work: Path) -> None:
     first = start_solver(apps, case)
     wait_for_line(first, r"^t = ")      # the lock is taken before anything is read
     before = time_directories(case)
-    second = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    second = run_solver(apps, "-case", str(case))
     print(second.stderr)
     check(second.returncode == 1, f"second solver: exit status 1 (got {second.returncode})")
     check(f"the case is in use by demFemSolver (process {first.pid})" in second.stderr,
@@ -211,7 +217,7 @@ def second_solver_refused(apps: dict, work: Path) -> None:
     rel.set_value(rel.CONTROL, "endTime", "0.001")(case)
     rel.set_value(rel.CONTROL, "writeInterval", "0.001")(case)
     shutil.rmtree(case / time_directories(case)[-1]) if len(time_directories(case)) > 1 else None
-    third = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    third = run_solver(apps, "-case", str(case))
     print(third.stdout[-1000:], third.stderr)
     check(third.returncode == 0, f"a stale lock (dead process {dead.pid}) is taken over (exit {third.returncode})")
 
@@ -253,7 +259,7 @@ def sigkill_restart(apps: dict, work: Path) -> None:
     # The lock of the killed process is stale; the restart takes it over and finishes a short run.
     latest = time_directories(case)[-1]
     rel.set_value(rel.CONTROL, "endTime", repr(float(latest) + 0.0005))(case)
-    finish = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    finish = run_solver(apps, "-case", str(case), "-latestTime")
     print(finish.stdout[-1500:], finish.stderr)
     check(finish.returncode == 0, f"restart after the kills: exit status 0 (got {finish.returncode})")
     check(f"Starting from time {latest}:" in finish.stdout, f"restart after the kills: starts from {latest}")
@@ -283,7 +289,7 @@ def full_disk(apps: dict, work: Path) -> None:
     try:
         case = mount_point / "case"
         make_case(apps, case, "0.001", "0.001")
-        first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+        first = run_solver(apps, "-case", str(case))
         check(first.returncode == 0, f"the first run (to t = 0.001) succeeds (exit {first.returncode}): {first.stderr}")
         good = "0.001"
         check_complete(case, good, 16)
@@ -305,7 +311,7 @@ def full_disk(apps: dict, work: Path) -> None:
         os.truncate(filler, max(0, filler.stat().st_size - room))
 
         rel.set_value(rel.CONTROL, "endTime", "0.002")(case)
-        second = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+        second = run_solver(apps, "-case", str(case), "-latestTime")
         print(second.stdout[-1500:], second.stderr)
         check(second.returncode not in (0,) and second.returncode > 0, f"full disk: a non-zero exit, not a signal (got {second.returncode})")
         check("disk full?" in second.stderr, "full disk: the message says the disk may be full")
@@ -322,14 +328,14 @@ def full_disk(apps: dict, work: Path) -> None:
 def existing_results(apps: dict, work: Path) -> None:
     case = work / "existingResults"
     make_case(apps, case, "0.0006", "0.0002")
-    first = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    first = run_solver(apps, "-case", str(case))
     check(first.returncode == 0, f"the first run succeeds (exit {first.returncode}): {first.stderr[-1500:]}")
     written = time_directories(case)
     check(written == ["0", "0.0002", "0.0004", "0.0006"], f"the first run wrote its time directories ({written})")
     before = {name: digest(case / name) for name in written}
 
     # Again from 0, as OpenFOAM would silently do: refused, nothing touched.
-    again = subprocess.run([apps["demFemSolver"], "-case", str(case)], capture_output=True, text=True, timeout=GUARD)
+    again = run_solver(apps, "-case", str(case))
     print(again.stderr)
     check(again.returncode == 1, f"a run over existing results: exit status 1 (got {again.returncode})")
     check("3 time directories later than 0 (0.0002, 0.0004, 0.0006)" in again.stderr, "the message names the later time directories")
@@ -341,7 +347,7 @@ def existing_results(apps: dict, work: Path) -> None:
 
     # A restart is not a run over existing results.
     rel.set_value(rel.CONTROL, "endTime", "0.0008")(case)
-    restart = subprocess.run([apps["demFemSolver"], "-case", str(case), "-latestTime"], capture_output=True, text=True, timeout=GUARD)
+    restart = run_solver(apps, "-case", str(case), "-latestTime")
     print(restart.stdout[-800:], restart.stderr)
     check(restart.returncode == 0, f"-latestTime over existing results: exit status 0 (got {restart.returncode})")
     check(time_directories(case)[-1] == "0.0008", "-latestTime continued to 0.0008")
@@ -350,7 +356,7 @@ def existing_results(apps: dict, work: Path) -> None:
     # -overwrite on another write grid: every later directory goes, the new ones come.
     rel.set_value(rel.CONTROL, "endTime", "0.0003")(case)
     rel.set_value(rel.CONTROL, "writeInterval", "0.0003")(case)
-    overwrite = subprocess.run([apps["demFemSolver"], "-case", str(case), "-overwrite"], capture_output=True, text=True, timeout=GUARD)
+    overwrite = run_solver(apps, "-case", str(case), "-overwrite")
     print(overwrite.stdout[-800:], overwrite.stderr)
     check(overwrite.returncode == 0, f"-overwrite: exit status 0 (got {overwrite.returncode})")
     check("Removed the 4 time directories later than 0 (0.0002, 0.0004, 0.0006, 0.0008) (-overwrite)" in overwrite.stdout,

@@ -1,7 +1,8 @@
 #!/bin/bash
 # caseSweep end to end: a sweep over the finger length and element size of a mesh-only template,
 # two variants at a time; the collected table must hold, per variant, the values set through
-# setDict and read back after the run; the Slurm job array it writes must be valid bash.
+# setDict and read back after the run; the Slurm job array it writes must be valid bash, and an
+# array task started as Slurm would start it (from another folder, the sweep moved) runs its variant only.
 set -euo pipefail
 project="$1" work="$2"
 . "$project/etc/bashrc"
@@ -27,6 +28,15 @@ grep -q "exists" "$work/refusal"
 caseSweep -template "$work/template" -table "$work/table" -out "$work/slurm" -slurm -run "$run"
 bash -n "$work/slurm/sweep.slurm"
 grep -q "^#SBATCH --array=1-3" "$work/slurm/sweep.slurm"
+# One array task as Slurm would start it (its variables set, the job in the submit folder):
+# task 2 runs the second variant only, in its own folder. The sweep folder is moved first: the
+# script holds no path of where it was made.
+mv "$work/slurm" "$work/slurmMoved"
+(cd / && SLURM_SUBMIT_DIR="$work/slurmMoved" SLURM_ARRAY_TASK_ID=2 SLURM_CPUS_PER_TASK=1 bash "$work/slurmMoved/sweep.slurm")
+grep -q "^L = 0.068$" "$work/slurmMoved/mid/log.value" || { echo "array task 2 did not run variant mid"; exit 1; }
+[ ! -e "$work/slurmMoved/short/log.value" ] && [ ! -e "$work/slurmMoved/long/log.value" ] || { echo "array task 2 ran other variants"; exit 1; }
+if (SLURM_SUBMIT_DIR="$work/slurmMoved" SLURM_ARRAY_TASK_ID=4 bash "$work/slurmMoved/sweep.slurm" 2> "$work/slurmRefusal"); then echo "array task 4 of 3 ran"; exit 1; fi
+grep -q "task 4 names no variant folder" "$work/slurmRefusal"
 # A TERM to caseSweep stops its running variants too (each runs as its own process group), waits
 # for them to finish stopping (each takes a second here, as a solver writing its state would) and
 # starts no further variant; it exits 143.

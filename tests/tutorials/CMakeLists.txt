@@ -9,6 +9,6 @@ foreach(script ${tutorial_scripts})
   set_tests_properties(tutorial.${test_name} PROPERTIES TIMEOUT 1200 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
 endforeach()
 
-# The studies' shared shell functions (tutorials/studies/StudyFunctions): the -fill option.
-add_test(NAME tutorial.studyFunctions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studyFunctions_test.sh ${CMAKE_SOURCE_DIR})
+# The studies' shared shell functions (tutorials/studies/StudyFunctions): -fill, -packings, -slurm.
+add_test(NAME tutorial.studyFunctions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studyFunctions_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/studyFunctions)
 set_tests_properties(tutorial.studyFunctions PROPERTIES TIMEOUT 60 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")

@@ -7,9 +7,13 @@
 #     column per chamber; one packing adds no column;
 #   - a study that names no chamber refuses -fill and -packings, and a fraction outside (0, 0.64]
 #     or a packing count that is not a whole number from 1 to 99 is refused, each with a non-zero
-#     exit and a message naming the option.
+#     exit and a message naming the option;
+#   - -slurm (the length study at full resolution): sets up the 12 variants and writes
+#     sweep/sweep.slurm, a job array of 12 tasks that is valid bash and equal to the one in the
+#     tutorial (tutorials/studies/length/sweep.slurm), runs no variant and exits 0 saying how to
+#     submit.
 set -o pipefail   # not -u: StudyFunctions reads unset variables such as SOFTGRAIN_TEST
-project="$1"
+project="$1" work="$2"
 . "$project/etc/bashrc"
 . "$project/tutorials/studies/StudyFunctions"
 fail() { echo "FAIL  $1"; exit 1; }
@@ -51,4 +55,17 @@ refused "-packings 2.5" "expected a whole number of packings from 1 to 99" -pack
 studyFillChambers=
 refused "-fill in a study without chambers to fill" "-fill: this study keeps the template's fill" -fill 0.5
 refused "-packings in a study without chambers to fill" "-packings: this study keeps the template's packing" -packings 2
+
+rm -rf "$work" && mkdir -p "$work" && cp -r "$project/tutorials/studies/length" "$work/"
+out=$(cd "$work/length" && env -u SOFTGRAIN_TEST ./Allrun -slurm 2>&1) || fail "length -slurm: exit $?: $out"
+grep -q "(cd sweep && sbatch sweep.slurm)" <<< "$out" || fail "length -slurm: no submit line in: $out"
+bash -n "$work/length/sweep/sweep.slurm" || fail "length -slurm: sweep.slurm is not valid bash"
+grep -q "^#SBATCH --array=1-12$" "$work/length/sweep/sweep.slurm" || fail "length -slurm: not an array of 12 tasks"
+diff "$project/tutorials/studies/length/sweep.slurm" "$work/length/sweep/sweep.slurm" ||
+    fail "length -slurm: the script differs from the tutorial's sweep.slurm (regenerate it: ./Allrun -slurm)"
+[ "$(cat "$work/length/sweep/variants" | tr '\n' ' ')" = "L28 L48 L88 L128 L168 L208 L248 L288 L328 L368 L408 L448 " ] ||
+    fail "length -slurm: variants $(cat "$work/length/sweep/variants" | tr '\n' ' ')"
+[ "$(setDict -quiet -case "$work/length/sweep/L448" -dict system/gripperMeshDict -entry L)" = 0.448 ] || fail "length -slurm: L448 not set up"
+ls "$work"/length/sweep/*/log.demFemSolver 2> /dev/null && fail "length -slurm: a variant ran"
+echo "ok    -slurm: 12 variants set up, sweep/sweep.slurm as in the tutorial, nothing run"
 echo "studyFunctions: OK"

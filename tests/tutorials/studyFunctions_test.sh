@@ -68,4 +68,17 @@ diff "$project/tutorials/studies/length/sweep.slurm" "$work/length/sweep/sweep.s
 [ "$(setDict -quiet -case "$work/length/sweep/L448" -dict system/gripperMeshDict -entry L)" = 0.448 ] || fail "length -slurm: L448 not set up"
 ls "$work"/length/sweep/*/log.demFemSolver 2> /dev/null && fail "length -slurm: a variant ran"
 echo "ok    -slurm: 12 variants set up, sweep/sweep.slurm as in the tutorial, nothing run"
+
+# diameterRatio/mirrorPacking: x reflected about the middle of the mesh's x range, v_x, w_y, w_z
+# negated, chambers swapped; every other column as it was.
+mkdir -p "$work/packed/0" "$work/packed/constant" "$work/packed/system"
+printf '$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n0 1 0 2\n1\n2\n0 0 0\n0.046 0.04 -0.1\n$EndNodes\n' > "$work/packed/constant/membrane.msh"
+printf '# softgrain particles 1\n# columns\n2\n1 0 0.002 4e-05 0.004 0.01 -0.05 0.1 0.2 0.3 1 2 3\n2 0 0.002 4e-05 0.03 0.02 -0.06 -0.1 0 0 0 0 -1\n' > "$work/packed/0/particles"
+"$project/tutorials/studies/diameterRatio/mirrorPacking" "$work/packed" "$work/mirrored" > /dev/null || fail "mirrorPacking: exit $?"
+printf '2 0 0.002 4e-05 0.042 0.01 -0.05 -0.1 0.2 0.3 1 -2 -3\n1 0 0.002 4e-05 0.016 0.02 -0.06 0.1 0 0 0 0 1\n' > "$work/expected"
+paste -d' ' <(sed -n '4,5p' "$work/mirrored/0/particles") "$work/expected" |
+    awk '{ if (NF != 26) bad = 1; for (i = 1; i <= 13; ++i) { d = $i - $(i + 13); if (d > 1e-12 || d < -1e-12) bad = 1 } } END { exit bad }' ||
+    fail "mirrorPacking: $(sed -n '4,5p' "$work/mirrored/0/particles" | tr '\n' '|')"
+"$project/tutorials/studies/diameterRatio/mirrorPacking" "$work/packed" "$work/mirrored" 2> /dev/null && fail "mirrorPacking overwrote its output"
+echo "ok    mirrorPacking: reflected about x = 0.023 m, chambers swapped"
 echo "studyFunctions: OK"

@@ -80,5 +80,6 @@ paste -d' ' <(sed -n '4,5p' "$work/mirrored/0/particles") "$work/expected" |
     awk '{ if (NF != 26) bad = 1; for (i = 1; i <= 13; ++i) { d = $i - $(i + 13); if (d > 1e-12 || d < -1e-12) bad = 1 } } END { exit bad }' ||
     fail "mirrorPacking: $(sed -n '4,5p' "$work/mirrored/0/particles" | tr '\n' '|')"
 "$project/tutorials/studies/diameterRatio/mirrorPacking" "$work/packed" "$work/mirrored" 2> /dev/null && fail "mirrorPacking overwrote its output"
+"$project/tutorials/studies/diameterRatio/mirrorPacking" "$work/packed" 2> /dev/null && fail "mirrorPacking accepted one argument"
 echo "ok    mirrorPacking: reflected about x = 0.023 m, chambers swapped"
 echo "studyFunctions: OK"

@@ -10,6 +10,11 @@
 #     settled bed's Hertz overlap under the weight of ten particles above is about 1e-4 of a radius
 #     (delta = (3 F / (4 E* sqrt R*))^(2/3)); the tolerance leaves room for what is still moving
 #     at maxTime.
+#   - the paper's reading (`count sameAs chamber2`, settled by compression without gravity):
+#     chamber 1 holds exactly chamber 2's count; the printed jamming volume ratio is
+#     0.64 / (the file's solid fraction); the loose bed stays spread over its chamber (no more
+#     than 3/4 of it in the lower half along z: a bed at phi ~ 0.16 piled by gravity fills only
+#     the lowest quarter); setDict -remove switches the chamber back to a solid fraction.
 #   - refusals, before any work and with a non-zero exit: a count that does not fit the cavity
 #     (above random close packing), and particles wider than the cavity; after the settling, a
 #     chamber still compressed beyond a given settling/maxOverlap (more than fit at rest), which
@@ -34,7 +39,7 @@ chamber1 { material pmma; $1 seed 1; }
 chamber2 { material pmma; diameter 0.006; solidFraction $phi2; seed 2; }
 settling
 {
-    mode gravity; gravity (0 0 -9.81); insertionSolidFraction 0.25; growthTime 0.02;
+    mode ${settlingMode:-gravity}; gravity (0 0 -9.81); insertionSolidFraction 0.25; growthTime 0.02;
     kineticEnergyPerParticle 1e-11; maxTime 0.05; timeStepFraction 0.2; ${2:-}
 }
 DICT
@@ -108,6 +113,53 @@ refuse() { # name, chamber 1's entries, expected text
 }
 refuse tooMany "diameter 0.004; count 100000;" "random close packing"
 refuse tooWide "diameter 0.03; count 10;" "do not fit"
+refuse sameAsMissing "diameter 0.004; count sameAs chamber7;" "no such chamber in this dictionary; valid: chamber2"
+refuse sameAsItself "diameter 0.004; count sameAs chamber1;" "cannot take its count from itself"
+
+# The paper's reading: as many 4 mm particles in chamber 1 as chamber 2 holds of 6 mm at 0.55
+# (a solid fraction 1.5^3 = 3.4 times lower), settled without gravity.
+phi2=0.55 settlingMode=compression writeDict "diameter 0.004; count sameAs chamber2;"
+rm -rf 0
+packParticles > log.sameAs 2>&1 || { cat log.sameAs; exit 1; }
+grep -q "^chamber1: .* particles of diameter 0.004 .*(pmma by count, as many as chamber2)" log.sameAs ||
+    { echo "FAIL  sameAs: no 'by count, as many as chamber2' line"; cat log.sameAs; exit 1; }
+python3 - <<'PY'
+import math, re, sys
+log = open("log.sameAs").read()
+volume = {int(m.group(1)): float(m.group(2)) for m in re.finditer(r"^chamber(\d): cavity volume (\S+) m\^3", log, re.M)}
+jams = {int(m.group(1)): float(m.group(2)) for m in re.finditer(r"^chamber(\d): solid fraction \S+, the bed jams at J = (\S+)", log, re.M)}
+data = [l for l in open("0/particles").read().split("\n") if l.strip() and not l.startswith("#")]
+particles = [list(map(float, l.split())) for l in data[1:1 + int(data[0])]]
+by = {c: [p for p in particles if int(p[0]) == c] for c in (1, 2)}
+bad = []
+def check(ok, message):
+    print(("ok    " if ok else "FAIL  ") + message)
+    if not ok:
+        bad.append(message)
+check(len(by[1]) == len(by[2]) and len(by[1]) > 0, "sameAs: chamber1 %d particles, chamber2 %d" % (len(by[1]), len(by[2])))
+for c in (1, 2):
+    fraction = sum(4.0 / 3.0 * math.pi * p[2] ** 3 for p in by[c]) / volume[c]
+    check(abs(jams.get(c, 0.0) - 0.64 / fraction) < 2e-3 * 0.64 / fraction,
+          "sameAs: chamber%d jams at J = %s printed, 0.64 / %.5f = %.4f" % (c, jams.get(c), fraction, 0.64 / fraction))
+# Spread along the finger (z): the cavity's z range from the particles' own extremes.
+z = [p[6] for p in by[1]]
+low, high = min(z), max(z)
+lowerHalf = sum(1 for v in z if v < 0.5 * (low + high)) / len(z)
+check(lowerHalf <= 0.75 and high - low > 0.6 * 0.048,
+      "sameAs: loose bed spread over %.1f mm of the 48 mm finger, %.0f %% in the lower half (at most 75 %%)" %
+      (1e3 * (high - low), 100 * lowerHalf))
+sys.exit(1 if bad else 0)
+PY
+
+# setDict -remove switches chamber 1 back to the equal-fraction reading; removing a missing entry fails.
+setDict -quiet -dict system/packParticlesDict -entry chamber1/count -remove > /dev/null
+setDict -quiet -dict system/packParticlesDict -entry chamber1/solidFraction -set 0.3 > /dev/null
+if setDict -quiet -dict system/packParticlesDict -entry chamber1/count > /dev/null 2>&1; then
+    echo "FAIL  setDict -remove: chamber1/count still there"; exit 1; fi
+if setDict -dict system/packParticlesDict -entry chamber1/count -remove > log.remove 2>&1; then
+    echo "FAIL  setDict -remove of a missing entry succeeded"; exit 1; fi
+grep -q "no such entry to remove" log.remove || { echo "FAIL  setDict -remove: message"; cat log.remove; exit 1; }
+echo "ok    setDict -remove: chamber1 now by solidFraction $(setDict -quiet -dict system/packParticlesDict -entry chamber1/solidFraction)"
 
 # A chamber that settles still compressed holds more particles than fit at rest: 8 mm spheres at
 # 0.55 in the 20 mm chamber (the diameterRatio study's beta = 2) jam with overlaps of about 5 % of

@@ -261,7 +261,7 @@ CASES = [
          [set_value(PACK, "solidFraction", "0.7")], file=PACK, line_of=r"^\s*solidFraction\s", keyword="solidFraction",
          expect=["above random close packing (0.64)"]),
     Case("packParticles.countOverfills", "packParticles", "a count that cannot fit (count 20000 of 4 mm)",
-         [rename_keyword(PACK, "solidFraction", "count"), set_value(PACK, "count", "20000")],
+         [set_value(PACK, "count", "20000")],
          file=PACK, keyword="chamber1", expect=["above random close packing", "do not fit"]),
     Case("packParticles.particlesWiderThanChamber", "packParticles", "diameter 0.025 in a 20 mm chamber",
          [set_value(PACK, "diameter", "0.025")], file=PACK, keyword="chamber1",

@@ -5,6 +5,10 @@
 #   - -packings 3 names each variant's packings (V, V_p2, V_p3) and gives packing k the
 #     template's seeds (1 and 2 in tutorials/shrinkage/dualChamber) plus 10 (k - 1), in one seed
 #     column per chamber; one packing adds no column;
+#   - -reading: equalCount (the default) sets -fill on chamber 2 alone, equalFraction on both;
+#     readingTemplate hands the template itself in its own reading and a copy put in the other
+#     (chamber 1 at chamber 2's fraction, its count removed); an unknown reading, or the other
+#     reading in a study fixed to one (studyFixedReading), is refused;
 #   - a study that names no chamber refuses -fill and -packings, and a fraction outside (0, 0.64]
 #     or a packing count that is not a whole number from 1 to 99 is refused, each with a non-zero
 #     exit and a message naming the option;
@@ -19,11 +23,17 @@ project="$1" work="$2"
 fail() { echo "FAIL  $1"; exit 1; }
 
 studyFillChambers="chamber1 chamber2"
-studyOptions -study -fill 0.5
+studyOptions -study -fill 0.5 -reading equalFraction
 [ "$(fillHeader)" = " system/packParticlesDict:chamber1/solidFraction system/packParticlesDict:chamber2/solidFraction" ] ||
     fail "fillHeader: '$(fillHeader)'"
 [ "$(fillColumns)" = " 0.5 0.5" ] || fail "fillColumns: '$(fillColumns)'"
-echo "ok    -fill 0.5: header '$(fillHeader)', columns '$(fillColumns)'"
+echo "ok    -fill 0.5 -reading equalFraction: header '$(fillHeader)', columns '$(fillColumns)'"
+# The paper's reading (the default): chamber 1 follows chamber 2 by count, so only chamber 2's fraction is set.
+studyOptions -study -fill 0.5
+[ "$studyReading" = equalCount ] || fail "default reading '$studyReading', expected equalCount"
+[ "$(fillHeader)" = " system/packParticlesDict:chamber2/solidFraction" ] && [ "$(fillColumns)" = " 0.5" ] ||
+    fail "equalCount fillHeader: '$(fillHeader)' '$(fillColumns)'"
+echo "ok    -fill 0.5 (equalCount): header '$(fillHeader)', columns '$(fillColumns)'"
 studyOptions -study
 [ -z "$(fillHeader)$(fillColumns)" ] || fail "columns without -fill: '$(fillHeader)$(fillColumns)'"
 echo "ok    no -fill: no columns"
@@ -41,6 +51,23 @@ studyOptions -study
     fail "one packing: '$(packingNames beta1)' '$(packingHeader)$(packingColumns 1 "$template")'"
 echo "ok    one packing: the variant alone, no columns"
 
+# readingTemplate: the template itself in its own reading (equalCount); in the other, a copy in
+# template.equalFraction/ whose chamber 1 is at chamber 2's solid fraction, with no count left.
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+studyOptions -study
+[ "$(readingTemplate "$template")" = "$template" ] || fail "readingTemplate equalCount: '$(readingTemplate "$template")'"
+studyOptions -study -reading equalFraction
+copy=$(readingTemplate "$template") || fail "readingTemplate equalFraction failed"
+[ "$copy" = "$work/template.equalFraction/shrinkage/dualChamber" ] || fail "readingTemplate equalFraction: '$copy'"
+phi1=$(setDict -quiet -case "$copy" -dict system/packParticlesDict -entry chamber1/solidFraction)
+[ "$phi1" = "$(setDict -quiet -case "$template" -dict system/packParticlesDict -entry chamber2/solidFraction)" ] ||
+    fail "readingTemplate equalFraction: chamber1 solidFraction '$phi1'"
+setDict -quiet -case "$copy" -dict system/packParticlesDict -entry chamber1/count > /dev/null 2>&1 &&
+    fail "readingTemplate equalFraction: chamber1 still has a count"
+grep -q "fill reading equalFraction" log.study || fail "readingTemplate: log.study does not name the reading"
+echo "ok    readingTemplate: the template in equalCount, $copy (chamber1 solidFraction $phi1) in equalFraction"
+cd - > /dev/null || exit 1
+
 refused() { # description, expected text, options...
     local what="$1" text="$2"; shift 2
     local out
@@ -52,6 +79,10 @@ refused "-fill 0.7" "expected a solid fraction in (0, 0.64]" -fill 0.7
 refused "-fill word" "expected a solid fraction in (0, 0.64]" -fill dense
 refused "-packings 0" "expected a whole number of packings from 1 to 99" -packings 0
 refused "-packings 2.5" "expected a whole number of packings from 1 to 99" -packings 2.5
+refused "-reading bogus" "expected equalCount or equalFraction" -reading bogus
+studyFixedReading=equalFraction
+refused "-reading equalCount in an equalFraction study" "made in the equalFraction reading only" -reading equalCount
+studyFixedReading=
 studyFillChambers=
 refused "-fill in a study without chambers to fill" "-fill: this study keeps the template's fill" -fill 0.5
 refused "-packings in a study without chambers to fill" "-packings: this study keeps the template's packing" -packings 2

@@ -4,10 +4,11 @@
 //     Scripts (tutorials' Allrun in test mode, parameter sweeps) change dictionaries with this
 //     rather than with sed: the file is parsed, the entry replaced (or added), and the file
 //     written back atomically in canonical form. Sub-dictionary entries are addressed by a path,
-//     e.g. quasiStatic/membraneDamping. Without -set it prints the entry's value.
+//     e.g. quasiStatic/membraneDamping. Without -set it prints the entry's value; -remove
+//     deletes the entry.
 //
 // Usage
-//     setDict [-case DIR] -dict system/controlDict -entry quasiStatic/membraneDamping [-set VALUE]
+//     setDict [-case DIR] -dict system/controlDict -entry quasiStatic/membraneDamping [-set VALUE | -remove]
 #include <iostream>
 
 #include "core/Application.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char* argv[])
                              {{"dict", "FILE", "dictionary, relative to the case (e.g. system/controlDict)"},
                               {"entry", "PATH", "keyword, or path through sub-dictionaries (a/b/keyword)"},
                               {"set", "VALUE", "new value in dictionary syntax, e.g. 0.5 or '(0 0 -9.81)'"},
+                              {"remove", "", "remove the entry (e.g. a chamber's count before giving its solidFraction)"},
                               {"quiet", "", "no banner (for reading a value in scripts)"}},
                              false};
     // Reading a value in a script wants the value alone: skip the banner with -quiet.
@@ -37,6 +39,13 @@ int main(int argc, char* argv[])
         const std::string keyword = slash == std::string::npos ? path : path.substr(slash + 1);
         core::Dictionary* scope = dict.findScope(scopePath);
         if (!scope) throw core::InputError({file.string(), 0}, path, "no sub-dictionary '" + scopePath + "' in this dictionary");
+        if (args.found("remove")) {
+            if (args.found("set")) throw core::InputError({file.string(), 0}, path, "give -set or -remove, not both");
+            if (!scope->remove(keyword)) throw core::InputError({file.string(), 0}, path, "no such entry to remove");
+            dict.writeFile(file, file.filename().string());
+            std::cout << "Removed " << path << " from " << file.string() << '\n';
+            return 0;
+        }
         if (!args.found("set")) {
             if (!scope->found(keyword)) throw core::InputError({file.string(), 0}, path, "no such entry");
             const auto& entry = scope->entry(keyword);

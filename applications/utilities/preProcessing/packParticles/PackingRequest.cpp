@@ -1,6 +1,7 @@
 #include "core/Suggest.hpp"
 #include "PackingRequest.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -25,6 +26,12 @@ double DiameterDistribution::meanVolume() const
 }
 
 namespace {
+
+bool isSameAs(const core::Entry& count)
+{
+    return !count.isDict() && !count.value.empty() && count.value.front().kind == core::Token::Kind::Word &&
+           count.value.front().text == "sameAs";
+}
 
 ChamberRequest readChamber(const core::Dictionary& d, const std::string& name, const dem::MaterialTable& materials)
 {
@@ -64,7 +71,14 @@ ChamberRequest readChamber(const core::Dictionary& d, const std::string& name, c
     }
     if (byCount == byFraction)
         throw d.error("count", "give exactly one of 'count' or 'solidFraction'");
-    if (byCount) {
+    if (byCount && isSameAs(d.entry("count"))) {
+        const auto& tokens = d.entry("count").value;
+        if (tokens.size() != 2 || tokens[1].kind != core::Token::Kind::Word)
+            throw d.error("count", name + ": expected 'count sameAs chamber<N>;' (the chamber whose count this one takes)");
+        c.countSameAs = tokens[1].text;
+        if (*c.countSameAs == name)
+            throw d.error("count", "'" + name + "' cannot take its count from itself");
+    } else if (byCount) {
         const int n = d.get<int>("count");
         if (n <= 0)
             throw d.error("count", "expected a positive particle count");
@@ -99,6 +113,31 @@ PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::Mater
     }
     if (r.chambers.empty())
         throw dict.error("chamber1", "expected at least one chamber<N> sub-dictionary");
+    // A count taken from another chamber: that chamber must exist and have a count of its own
+    // (by number or by solid fraction), so that no chain or cycle needs resolving.
+    std::vector<std::string> names;
+    for (const auto& c : r.chambers)
+        names.push_back(c.name);
+    std::sort(names.begin(), names.end());
+    for (const auto& c : r.chambers) {
+        if (!c.countSameAs)
+            continue;
+        const auto& chamberDict = dict.subDict(c.name);
+        const auto other = std::find_if(r.chambers.begin(), r.chambers.end(),
+                                        [&](const ChamberRequest& o) { return o.name == *c.countSameAs; });
+        if (other == r.chambers.end()) {
+            std::string valid;
+            for (const auto& n : names)
+                if (n != c.name)
+                    valid += (valid.empty() ? "" : " ") + n;
+            throw chamberDict.error("count", c.name + " takes its count 'sameAs " + *c.countSameAs + "': no such chamber in this dictionary; valid: " +
+                                                 (valid.empty() ? "(none: there is no other chamber)" : valid));
+        }
+        if (other->countSameAs)
+            throw chamberDict.error("count", c.name + " takes its count 'sameAs " + *c.countSameAs + "', but " + *c.countSameAs +
+                                                 " takes its own from " + *other->countSameAs +
+                                                 "; name a chamber with a count or solidFraction of its own");
+    }
 
     const auto& s = dict.subDict("settling");
     static const std::vector<std::string> modes{"compression", "gravity"};
@@ -108,6 +147,7 @@ PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::Mater
         r.settling.gravity = {g.x(), g.y(), g.z()};
     } else {
         r.settling.gravity = {};
+        s.allowUnread("gravity"); // kept for a switch back to mode gravity; compression has none
     }
     r.settling.insertionSolidFraction =
         s.getInRange("insertionSolidFraction", 0.0, 0.35, true, false);

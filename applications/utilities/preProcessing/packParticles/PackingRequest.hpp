@@ -24,6 +24,9 @@ struct ChamberRequest {
     DiameterDistribution diameter;
     std::optional<std::size_t> count;
     std::optional<double> solidFraction;
+    // `count sameAs chamber2;`: as many particles as that chamber gets (the paper's reading,
+    // docs/model.md "Two readings of the fill"): resolved by plannedCounts.
+    std::optional<std::string> countSameAs;
     std::uint64_t seed = 1;
 };
 
@@ -50,6 +53,10 @@ struct PackingRequest {
 
 // Highest solid fraction a random packing of spheres reaches (random close packing).
 inline constexpr double randomClosePacking = 0.64;
+
+// The volume ratio J = V0 / V at which a bed of this solid fraction reaches random close packing
+// when its chamber shrinks around it: a chamber cannot shrink further without squeezing it.
+inline double jammingVolumeRatio(double solidFraction) { return randomClosePacking / solidFraction; }
 
 // A number for a message: 4 significant digits ("0.7", "7.2e-05").
 std::string shortNumber(double value);

@@ -20,6 +20,14 @@ using dem::Vec3;
 std::vector<std::size_t> plannedCounts(const PackingRequest& request, const std::vector<CavitySurface>& cavities,
                                        const core::SourceLocation& where)
 {
+    // A chamber's own count: given, or from its solid fraction. `sameAs` chambers take theirs
+    // from a chamber with its own (readPackingRequest allows no chains).
+    const auto ownCount = [&](std::size_t c) {
+        const ChamberRequest& chamber = request.chambers[c];
+        return chamber.count ? *chamber.count
+                             : static_cast<std::size_t>(std::llround(*chamber.solidFraction * cavities[c].volume() /
+                                                                     chamber.diameter.meanVolume()));
+    };
     std::vector<std::size_t> counts;
     for (std::size_t c = 0; c < request.chambers.size(); ++c) {
         const ChamberRequest& chamber = request.chambers[c];
@@ -30,9 +38,14 @@ std::vector<std::size_t> plannedCounts(const PackingRequest& request, const std:
                                        " m do not fit a cavity whose narrowest extent is " +
                                        shortNumber(cavity.smallestExtent()) + " m");
         const double meanVolume = chamber.diameter.meanVolume();
-        const std::size_t count =
-            chamber.count ? *chamber.count
-                          : static_cast<std::size_t>(std::llround(*chamber.solidFraction * cavity.volume() / meanVolume));
+        std::size_t count = 0;
+        if (chamber.countSameAs) {
+            for (std::size_t o = 0; o < request.chambers.size(); ++o)
+                if (request.chambers[o].name == *chamber.countSameAs)
+                    count = ownCount(o);
+        } else {
+            count = ownCount(c);
+        }
         const double fraction = static_cast<double>(count) * meanVolume / cavity.volume();
         if (fraction > randomClosePacking)
             throw core::InputError(where, chamber.name,

@@ -2,7 +2,7 @@
 //
 // Description
 //     Reads system/packParticlesDict (per chamber: material, diameter or diameterDistribution,
-//     count or solidFraction, seed; and how to settle), the particle materials of
+//     count, `count sameAs chamber<N>` or solidFraction, seed; and how to settle), the particle materials of
 //     constant/materialProperties, the contact model of constant/contactProperties and the
 //     cavity surfaces (face groups chamber1, chamber2, ...) of constant/membrane.msh. Every
 //     request is checked before any work: a solid fraction above random close packing, particles
@@ -11,8 +11,8 @@
 //     walls while the particles grow back to full size and settle (under gravity or by
 //     compression alone) until the mean kinetic energy falls below the threshold; 3. writes
 //     0/particles (docs/formats.md) and VTK/particles_0.vtp (radius and chamber as point data),
-//     and prints per chamber the count, solid fraction, largest overlap and stored contact
-//     energy. A bed settled with overlaps above 0.01 of a radius is still compressed (more
+//     and prints per chamber the count, solid fraction, largest overlap, stored contact
+//     energy and the volume ratio J at which the bed would jam (0.64 / solid fraction). A bed settled with overlaps above 0.01 of a radius is still compressed (more
 //     particles than fit at rest; it will push the membrane out when the run starts): a warning
 //     naming the chamber and a fraction that fits, or a refusal above settling/maxOverlap.
 //
@@ -35,6 +35,17 @@
 #include <filesystem>
 
 using namespace softgrain;
+
+namespace {
+
+std::string fillDescription(const packing::ChamberRequest& chamber)
+{
+    if (chamber.countSameAs)
+        return "by count, as many as " + *chamber.countSameAs;
+    return chamber.count ? "by count" : "by solid fraction";
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -71,7 +82,7 @@ int main(int argc, char* argv[])
                         cavities[c].name().c_str(), cavities[c].volume(), counts[c],
                         request.chambers[c].diameter.smallest, request.chambers[c].diameter.largest,
                         materials[static_cast<std::size_t>(request.chambers[c].material)].name.c_str(),
-                        request.chambers[c].count ? "by count" : "by solid fraction");
+                        fillDescription(request.chambers[c]).c_str());
 
         // 2. Insert and settle.
         const auto result = packing::packParticles(request, cavities, counts, materials, contact.model);
@@ -87,6 +98,12 @@ int main(int argc, char* argv[])
                         "stored contact energy %.3e J\n",
                         c.name.c_str(), c.count, c.solidFraction, c.largestOverlapRatio, c.largestWallOverlapRatio,
                         c.storedEnergy);
+        // How far each chamber can shrink before its bed jams: to random close packing, at the
+        // volume ratio J = V0 / V = 0.64 / phi. A membrane shrinking freely by eps reaches
+        // J = 1 / (1 + eps)^3 (2.92 at eps = -0.3): a bed that jams beyond it never stops its chamber.
+        for (const auto& c : result.chambers)
+            std::printf("%s: solid fraction %.4f, the bed jams at J = %.3f (random close packing %.2f)\n", c.name.c_str(),
+                        c.solidFraction, packing::jammingVolumeRatio(c.solidFraction), packing::randomClosePacking);
 
         // 3. A bed still compressed after settling was asked for more than its cavity holds at
         //    rest: refuse it rather than hand the solver a spring that fires at its first step.

@@ -66,6 +66,11 @@ setDict -quiet -case "$copy" -dict system/packParticlesDict -entry chamber1/coun
     fail "readingTemplate equalFraction: chamber1 still has a count"
 grep -q "fill reading equalFraction" log.study || fail "readingTemplate: log.study does not name the reading"
 echo "ok    readingTemplate: the template in equalCount, $copy (chamber1 solidFraction $phi1) in equalFraction"
+for single in vacuum/singleChamber pneumatic/dualChamber; do   # one filled chamber; no particles
+    [ "$(readingTemplate "$project/tutorials/$single")" = "$project/tutorials/$single" ] ||
+        fail "readingTemplate $single: '$(readingTemplate "$project/tutorials/$single")', expected the template itself"
+done
+echo "ok    readingTemplate: the single-chamber and the empty finger are their own templates in either reading"
 cd - > /dev/null || exit 1
 
 refused() { # description, expected text, options...

@@ -65,6 +65,7 @@ ControlSettings readControl(const Dictionary& d)
         c.limits.maxHourglassFraction = f.found("maxHourglassFraction") ? f.getInRange("maxHourglassFraction", 0, 1, true) : c.limits.maxHourglassFraction;
         c.limits.maxKineticToInternal = f.getOrDefault<double>("maxKineticToInternal", c.limits.maxKineticToInternal);
         if (c.limits.maxKineticToInternal < 0) throw f.error("maxKineticToInternal", "expected a ratio >= 0 (0: not checked)");
+        c.limits.minSelfContactGapFraction = f.found("minSelfContactGapFraction") ? f.getInRange("minSelfContactGapFraction", 0, 1) : c.limits.minSelfContactGapFraction;
     }
     if (c.writeInterval > c.endTime) throw d.error("writeInterval", "is longer than endTime: nothing would be written");
     return c;

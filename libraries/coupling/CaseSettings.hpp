@@ -76,6 +76,12 @@ struct FailureLimits {
     // (too much mass scaling, too short a load time). 0: not checked (the default: dynamic runs
     // are legitimate; the stability map and quasi-static studies switch it on).
     double maxKineticToInternal = 0;
+    // The membrane touching itself: two parts of its boundary surface that were at least three
+    // element sizes apart in the mesh coming closer than this fraction of the element size, or
+    // passing through each other (fem SurfaceSelfContact). Self-contact is not modelled (a
+    // curling finger or a folding wrinkle would pass through itself silently), so the run stops.
+    // 0: only a crossing stops it.
+    double minSelfContactGapFraction = 0.1;
 };
 
 struct ControlSettings {

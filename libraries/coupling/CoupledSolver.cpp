@@ -1,5 +1,6 @@
 #include "coupling/CoupledSolver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -97,6 +98,11 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     dem_->setVelocityDrag(settings_.control.quasiStatic.particleDamping);
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);
     wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall(*fem_));
+    // Over the membrane's whole boundary, not only the particles' walls: a curl or a fold can
+    // bring any two parts of it together.
+    fem::SelfContactOptions selfContact;
+    selfContact.gapFraction = settings_.control.limits.minSelfContactGapFraction;
+    selfContact_ = std::make_unique<fem::SurfaceSelfContact>(mesh_, selfContact);
 
     for (const auto& hex : mesh_.hexes) membraneVolume_ += fem::uniformGradient(fem::gatherNodes(mesh_.nodes, hex)).volume;
     setUpActuation();
@@ -347,6 +353,7 @@ void CoupledSolver::checkHealth(const Diagnostics& d) const
     checkOverlap(d);
     checkHourglass(d);
     checkQuasiStatic(d);
+    checkSelfContact();
 }
 
 void CoupledSolver::checkFinite() const
@@ -419,6 +426,59 @@ void CoupledSolver::checkQuasiStatic(const Diagnostics& d) const
                   "failure/maxKineticToInternal = %.3g. Less membraneMassScaling or particleDensityScaling, a longer actuationTime, or more damping",
                   d.kineticToInternal(), time(), settings_.actuation.actuationTime, limit);
     throw SimulationFailure(what);
+}
+
+std::string CoupledSolver::describeSurfacePlace(const Eigen::Vector3d& now, const Eigen::Vector3d& inMesh, const std::vector<std::int32_t>& nodes) const
+{
+    // The face groups that hold all of these nodes (one node: the groups it lies on; a face: its own).
+    std::string groups;
+    for (const auto& [name, group] : mesh_.faceGroups) {
+        bool holds = false;
+        for (const auto& q : group.faces) {
+            std::size_t shared = 0;
+            for (const auto n : nodes) shared += std::count(q.begin(), q.end(), n) > 0;
+            if (shared == nodes.size()) { holds = true; break; }
+        }
+        if (holds) groups += (groups.empty() ? "" : ", ") + name;
+    }
+    char text[256];
+    std::snprintf(text, sizeof text, "now at (%.4g, %.4g, %.4g) mm, in the mesh at (%.4g, %.4g, %.4g) mm: z = %.4g mm along the finger%s%s",
+                  1e3 * now.x(), 1e3 * now.y(), 1e3 * now.z(), 1e3 * inMesh.x(), 1e3 * inMesh.y(), 1e3 * inMesh.z(), 1e3 * inMesh.z(),
+                  groups.empty() ? "" : ", on face group ", groups.c_str());
+    return text;
+}
+
+void CoupledSolver::checkSelfContact() const
+{
+    const auto found = selfContact_->check(fem_->positions());
+    if (!found) return;
+    const auto& e = *found;
+    const double limit = settings_.control.limits.minSelfContactGapFraction;
+    double zLow = 0, zHigh = 0;
+    if (mesh_.nodes.size()) {
+        const auto [low, high] = std::minmax_element(mesh_.nodes.z.begin(), mesh_.nodes.z.end());
+        zLow = *low, zHigh = *high;
+    }
+    const auto& faceNodes = selfContact_->faces()[e.face];
+    char what[512];
+    if (e.crossing)
+        std::snprintf(what, sizeof what, "the membrane has passed through itself at t = %.6g s: node %d is %.3g mm deep behind a face of another part of the membrane's surface, %.3g mm from it in the mesh",
+                      time(), e.node, 1e3 * e.distance, 1e3 * (e.nodeReference - e.faceReferenceCentre).norm());
+    else
+        std::snprintf(what, sizeof what, "the membrane touches itself at t = %.6g s: node %d is %.3g mm from a face of another part of the membrane's surface, %.3g mm from it in the mesh: "
+                      "below failure/minSelfContactGapFraction = %.3g of the %.3g mm element size",
+                      time(), e.node, 1e3 * e.distance, 1e3 * (e.nodeReference - e.faceReferenceCentre).norm(), limit, 1e3 * selfContact_->elementSize());
+    std::ostringstream msg;
+    msg << what << ". The node: " << describeSurfacePlace(e.nodePosition, e.nodeReference, {e.node})
+        << ". The face (its centre): " << describeSurfacePlace(e.faceCentre, e.faceReferenceCentre, {faceNodes.begin(), faceNodes.end()});
+    char span[160];
+    std::snprintf(span, sizeof span, " (z runs along the finger from %.4g mm to %.4g mm)", 1e3 * zHigh, 1e3 * zLow);
+    msg << span << "; " << e.facePairs << (e.facePairs == 1 ? " pair of faces" : " pairs of faces") << " flagged in all. "
+        << "Self-contact is not modelled: this is the finger curling onto itself (places far apart along it) or a wrinkle on its concave side "
+           "folding over (places close along it), and the membrane would pass through itself from here on. End the run before this time "
+           "(endTime) or actuate less (a smaller strain or pressure); wrinkles a few elements long may be the mesh's own (hourglass "
+           "modes): a finer mesh (gripperMeshDict elementSize) or formulation fBar";
+    throw SimulationFailure(msg.str());
 }
 
 } // namespace softgrain::coupling

@@ -14,6 +14,7 @@
 #include "coupling/MembraneWall.hpp"
 #include "dem/DemSimulation.hpp"
 #include "fem/ExplicitSolver.hpp"
+#include "fem/SurfaceSelfContact.hpp"
 #include "mesh/HexMesh.hpp"
 
 namespace softgrain::coupling {
@@ -88,6 +89,11 @@ public:
     void checkHourglass(const Diagnostics& d) const;
     // Kinetic over stored energy above failure/maxKineticToInternal after the actuation.
     void checkQuasiStatic(const Diagnostics& d) const;
+    // The membrane's boundary surface passing through, or within failure/minSelfContactGapFraction
+    // of the element size of, a part of itself that was well apart in the mesh (fem
+    // SurfaceSelfContact): self-contact is not modelled. A pass over the boundary faces: on the
+    // default finger about a third of one FEM step, run with the health checks (every 200 cycles).
+    void checkSelfContact() const;
     // Particles whose centre is not inside its own chamber's deformed cavity.
     std::size_t particlesOutside() const;
 
@@ -105,6 +111,8 @@ public:
 private:
     // The most compressed membrane element and the particle nearest it, for a failure message.
     std::string describeWorstElement() const;
+    // Where a node or a face of the self-contact check lies: now, in the mesh, and on which face group.
+    std::string describeSurfacePlace(const Eigen::Vector3d& now, const Eigen::Vector3d& inMesh, const std::vector<std::int32_t>& nodes) const;
     void chooseTimeSteps();
     void setUpActuation();
 
@@ -113,6 +121,7 @@ private:
     std::unique_ptr<fem::ExplicitSolver> fem_;
     std::unique_ptr<dem::DemSimulation> dem_;
     std::unique_ptr<MembraneWall> membraneWall_;
+    std::unique_ptr<fem::SurfaceSelfContact> selfContact_;
     std::size_t wallIndex_ = 0;
     std::optional<std::size_t> endBoard_;
     TimeSteps steps_;

@@ -8,3 +8,11 @@ gtest_discover_tests(couplingTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
 add_executable(stabilityDetectionTests StabilityDetectionTest.cpp)
 target_link_libraries(stabilityDetectionTests PRIVATE softgrain::coupling GTest::gtest_main)
 gtest_discover_tests(stabilityDetectionTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+# The membrane's self-contact detection (fem/SurfaceSelfContact) in the coupled solver, and its
+# cost against a FEM step on the default finger.
+add_executable(selfContactTests SelfContactTest.cpp)
+target_link_libraries(selfContactTests PRIVATE softgrain::coupling GTest::gtest_main)
+target_compile_definitions(selfContactTests PRIVATE GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>" SOFTGRAIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(selfContactTests gripperMesh)
+gtest_discover_tests(selfContactTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "SoftMembraneSettings.hpp"
 #include "coupling/CoupledSolver.hpp"
 #include "mesh/BoxMesh.hpp"
 #include "mesh/GripperGeometry.hpp"
@@ -21,24 +22,9 @@ namespace {
 // restitution and friction, shrinkage actuation by `strain` over `actuationTime`.
 coupling::CaseSettings baseSettings(double restitution, double friction, double strain, double actuationTime)
 {
-    coupling::CaseSettings s;
-    s.membrane.materialModel = "neoHookean";
-    s.membrane.material = fem::NeoHookean::fromShearAndPoisson(48100, 0.48);
-    s.membrane.density = 950;
-    const auto moduli = fem::smallStrainModuli(s.membrane.material);
-    s.membrane.contactYoungsModulus = moduli.young;
-    s.membrane.contactPoissonRatio = moduli.poisson;
-    s.particleMaterials = {{"pmma", 1180, 2.91e9, 0.38}};
-    s.contactSelection = {"hertz", "restitution", friction > 0 ? "mindlin" : "none", "none"};
-    dem::ModelCoefficients c;
-    c.set("restitution", restitution);
-    c.set("friction", friction);
-    s.contact = dem::makeContactModel(s.contactSelection, c);
-    s.actuation.mode = coupling::ActuationMode::shrinkage;
+    auto s = coupledTests::softMembraneSettings(restitution, friction);
     s.actuation.finalStrain = strain;
     s.actuation.actuationTime = actuationTime;
-    s.control.endTime = 1;
-    s.control.writeInterval = 1;
     return s;
 }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "SoftMembraneSettings.hpp"
 #include "coupling/CoupledSolver.hpp"
 #include "dem/TimeStep.hpp"
 #include "mesh/BoxMesh.hpp"
@@ -24,24 +25,8 @@ const dem::MaterialTable kPmma{{"pmma", 1180, 2.91e9, 0.38}};
 // PMMA particles, Hertz with restitution 0.5, no friction, no gravity, no actuation to speak of.
 coupling::CaseSettings plateSettings()
 {
-    coupling::CaseSettings s;
-    s.membrane.materialModel = "neoHookean";
-    s.membrane.material = fem::NeoHookean::fromShearAndPoisson(48100, 0.48);
-    s.membrane.density = 950;
-    const auto moduli = fem::smallStrainModuli(s.membrane.material);
-    s.membrane.contactYoungsModulus = moduli.young;
-    s.membrane.contactPoissonRatio = moduli.poisson;
-    s.particleMaterials = kPmma;
-    s.contactSelection = {"hertz", "restitution", "none", "none"};
-    dem::ModelCoefficients c;
-    c.set("restitution", 0.5);
-    s.contact = dem::makeContactModel(s.contactSelection, c);
-    s.actuation.mode = coupling::ActuationMode::shrinkage;
-    s.actuation.finalStrain = -1e-9;
-    s.actuation.actuationTime = 1;
+    auto s = coupledTests::softMembraneSettings();
     s.boundary = {"zmin", "", {"zmax"}};
-    s.control.endTime = 1;
-    s.control.writeInterval = 1;
     return s;
 }
 

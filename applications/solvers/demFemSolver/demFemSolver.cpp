@@ -9,8 +9,9 @@
 //     `startFrom latestTime;` or -latestTime. A run from a start time that has later time
 //     directories after it would overwrite them: refused, unless -overwrite (which removes them
 //     once every input has been read). Stops with a clear message, keeping the last good
-//     time directory, on NaN, energy growth, an inverted element, excessive overlap or particles
-//     escaping the membrane. SIGINT/SIGTERM write the current state and stop cleanly.
+//     time directory, on NaN, energy growth, an inverted element, excessive overlap, particles
+//     escaping the membrane or the membrane touching itself (not modelled). SIGINT/SIGTERM write
+//     the current state and stop cleanly.
 //
 // Usage
 //     demFemSolver [-case DIR] [-latestTime] [-overwrite]

@@ -8,14 +8,20 @@
 //     that, so J = 1/s^3. Tolerance 1e-12 relative (rounding only).
 //   - a constant-curvature bend kappa of the symmetric finger about its mid-plane: the tip centre
 //     goes to delta_x = (1 - cos kappa L)/kappa, delta_z = L - sin(kappa L)/kappa; the last axis
-//     segment is the chord of the arc's last layer interval h, at angle kappa (L - h/2).
+//     segment is the chord of the arc's last layer interval h, at angle kappa (L - h/2), while
+//     the tip face itself turns rigidly by kappa L: phi_board (the tip face's best-fit rotation)
+//     is kappa L exactly. Under a rigid motion phi_board = theta as well. Tolerance 1e-9 deg.
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "SyntheticCase.hpp"
 #include "postProcessing/ResultTable.hpp"
+#include "postProcessing/TipKinematics.hpp"
+
+#include <Eigen/Geometry>
 
 using namespace softgrain;
 using namespace softgrain::postProcessing;
@@ -61,6 +67,7 @@ TEST_F(TipAndVolume, RigidRotationAndTranslationGiveExactTipAndAngle)
     const auto file = caseDir_ / "tipDisplacement.dat";
     const auto dx = table.column("delta_x", file), dy = table.column("delta_y", file), dz = table.column("delta_z", file);
     const auto phiMax = table.column("phi_max", file), phiTip = table.column("phi_tip", file);
+    const auto phiBoard = table.column("phi_board", file);
     EXPECT_EQ(table.columns[dx].unit, "m");
     EXPECT_EQ(table.columns[phiMax].unit, "deg");
 
@@ -75,6 +82,7 @@ TEST_F(TipAndVolume, RigidRotationAndTranslationGiveExactTipAndAngle)
         EXPECT_NEAR(row[dz], expected.z(), 1e-9);
         EXPECT_NEAR(row[phiMax], m.angle, 1e-9);
         EXPECT_NEAR(row[phiTip], m.angle, 1e-9);
+        EXPECT_NEAR(row[phiBoard], m.angle, 1e-9);
         worstLength = std::max({worstLength, std::abs(row[dx] - expected.x()), std::abs(row[dz] - expected.z())});
         worstAngle = std::max({worstAngle, std::abs(row[phiMax] - m.angle), std::abs(row[phiTip] - m.angle)});
     }
@@ -125,6 +133,7 @@ TEST_F(TipAndVolume, ConstantCurvatureBendMovesTheTipAlongTheArc)
     const double h = t1 / 2;
     EXPECT_NEAR(row[5], 80.0 - kappa * h / 2 * 180 / std::numbers::pi, 1e-9);
     EXPECT_NEAR(row[4], row[5], 1e-12);   // the angle grows towards the tip
+    EXPECT_NEAR(row[6], 80.0, 1e-9);      // the tip face's own rotation: kappa L, not the chord's
 }
 
 TEST_F(TipAndVolume, UniformScalingGivesJOfOneOverSCubed)
@@ -203,3 +212,20 @@ TEST_F(TipAndVolume, BadInputIsAClearErrorNamingTheFile)
 }
 
 } // namespace
+
+TEST(BestFitRotation, RecoversARotationAndRefusesPointsOnALine)
+{
+    // A planar square of points (like a tip face) turned by 35 deg about an oblique axis and moved:
+    // the recovered rotation equals the applied one to rounding. Points on one line leave the
+    // rotation about that line free: refused.
+    const Eigen::Matrix3d applied = Eigen::AngleAxisd(radians(35.0), Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    std::vector<Eigen::Vector3d> reference, moved;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) {
+            reference.emplace_back(0.01 * i, 0.007 * j, -0.048);
+            moved.push_back(applied * reference.back() + Eigen::Vector3d(0.003, -0.002, 0.01));
+        }
+    EXPECT_LT((bestFitRotation(reference, moved) - applied).norm(), 1e-12);
+    const std::vector<Eigen::Vector3d> line{{0, 0, 0}, {0, 0, 1}, {0, 0, 2}};
+    EXPECT_THROW(bestFitRotation(line, line), std::invalid_argument);
+}

@@ -10,6 +10,9 @@
 //                                  reference z-layer; a segment's angle is measured against the
 //                                  same segment in the reference (i.e. against -z)
 //       phi_tip                    the angle of the last axis segment, at the free end, deg
+//       phi_board                  the tip's own angle: the rotation of the finger's tip
+//                                  direction by the best-fit rigid rotation of the tip face's
+//                                  nodes, i.e. the rigid end board tied to them, deg
 //     Writes postProcessing/tipDisplacement/<startTime>/tipDisplacement.dat (one row per time)
 //     and axis.dat (the axis at the last time, for plotting the finger's shape), and prints the
 //     last time's values as `name = value unit` lines.
@@ -46,14 +49,17 @@ int main(int argc, char* argv[])
 
         ResultTable table({"tipDisplacement: tip face centre displacement and bending angle (docs/postProcessing.md)",
                            "delta = mean of the current tip-face node positions - the same in constant/membrane.msh",
-                           "phi = angle of an axis segment (reference z-layer node centroids) to its reference direction"},
-                          {{"time", "s"}, {"delta_x", "m"}, {"delta_y", "m"}, {"delta_z", "m"}, {"phi_max", "deg"}, {"phi_tip", "deg"}});
+                           "phi = angle of an axis segment (reference z-layer node centroids) to its reference direction",
+                           "phi_board = the tip direction's rotation by the tip face's (end board's) best-fit rigid rotation"},
+                          {{"time", "s"}, {"delta_x", "m"}, {"delta_y", "m"}, {"delta_z", "m"}, {"phi_max", "deg"}, {"phi_tip", "deg"},
+                           {"phi_board", "deg"}});
         TipKinematics last;
         io::MembraneState lastState;
         for (const auto& t : times) {
             lastState = readMembraneAt(theCase, t, mesh);
             last = tip.measure(lastState.position);
-            const std::array<double, 6> row{t.value, last.displacement.x(), last.displacement.y(), last.displacement.z(), last.phiMax, last.phiTip};
+            const std::array<double, 7> row{t.value,     last.displacement.x(), last.displacement.y(), last.displacement.z(),
+                                            last.phiMax, last.phiTip,           last.phiBoard};
             table.addRow(row);
             std::printf("Time = %s  delta = (%.6g %.6g %.6g) m  phi_max = %.6g deg\n", t.name.c_str(), row[1], row[2], row[3], row[4]);
         }
@@ -71,8 +77,8 @@ int main(int argc, char* argv[])
         axis.write(directory / files[1]);
 
         std::printf("\nAt time %s:\n", times.back().name.c_str());
-        std::printf("delta_x = %.9g m\ndelta_y = %.9g m\ndelta_z = %.9g m\nphi_max = %.9g deg\nphi_tip = %.9g deg\n", last.displacement.x(),
-                    last.displacement.y(), last.displacement.z(), last.phiMax, last.phiTip);
+        std::printf("delta_x = %.9g m\ndelta_y = %.9g m\ndelta_z = %.9g m\nphi_max = %.9g deg\nphi_tip = %.9g deg\nphi_board = %.9g deg\n",
+                    last.displacement.x(), last.displacement.y(), last.displacement.z(), last.phiMax, last.phiTip, last.phiBoard);
         std::printf("\nWrote %s and %s\n", (directory / files[0]).string().c_str(), (directory / files[1]).string().c_str());
         return 0;
     });

@@ -115,10 +115,6 @@ PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::Mater
         throw dict.error("chamber1", "expected at least one chamber<N> sub-dictionary");
     // A count taken from another chamber: that chamber must exist and have a count of its own
     // (by number or by solid fraction), so that no chain or cycle needs resolving.
-    std::vector<std::string> names;
-    for (const auto& c : r.chambers)
-        names.push_back(c.name);
-    std::sort(names.begin(), names.end());
     for (const auto& c : r.chambers) {
         if (!c.countSameAs)
             continue;
@@ -126,12 +122,12 @@ PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::Mater
         const auto other = std::find_if(r.chambers.begin(), r.chambers.end(),
                                         [&](const ChamberRequest& o) { return o.name == *c.countSameAs; });
         if (other == r.chambers.end()) {
-            std::string valid;
-            for (const auto& n : names)
-                if (n != c.name)
-                    valid += (valid.empty() ? "" : " ") + n;
+            std::vector<std::string> others;
+            for (const auto& o : r.chambers)
+                if (o.name != c.name)
+                    others.push_back(o.name);
             throw chamberDict.error("count", c.name + " takes its count 'sameAs " + *c.countSameAs + "': no such chamber in this dictionary; valid: " +
-                                                 (valid.empty() ? "(none: there is no other chamber)" : valid));
+                                                 (others.empty() ? "(none: there is no other chamber)" : core::joinSorted(others)));
         }
         if (other->countSameAs)
             throw chamberDict.error("count", c.name + " takes its count 'sameAs " + *c.countSameAs + "', but " + *c.countSameAs +

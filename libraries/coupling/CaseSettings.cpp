@@ -67,6 +67,13 @@ ControlSettings readControl(const Dictionary& d)
         if (c.limits.maxKineticToInternal < 0) throw f.error("maxKineticToInternal", "expected a ratio >= 0 (0: not checked)");
         c.limits.minSelfContactGapFraction = f.found("minSelfContactGapFraction") ? f.getInRange("minSelfContactGapFraction", 0, 1) : c.limits.minSelfContactGapFraction;
     }
+    if (d.found("equilibrium")) {
+        const Dictionary& e = d.subDict("equilibrium");
+        c.equilibrium.tolerance = e.getPositiveOrDefault("tolerance", c.equilibrium.tolerance);
+        c.equilibrium.hold = e.getOrDefault<bool>("hold", false);
+        if (c.equilibrium.hold) c.equilibrium.maxHoldTime = e.getPositive("maxHoldTime");
+        else e.allowUnread("maxHoldTime");
+    }
     if (c.writeInterval > c.endTime) throw d.error("writeInterval", "is longer than endTime: nothing would be written");
     return c;
 }

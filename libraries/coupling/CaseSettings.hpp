@@ -84,6 +84,21 @@ struct FailureLimits {
     double minSelfContactGapFraction = 0.1;
 };
 
+// Equilibrium by force residual: the membrane's out-of-balance force over its element forces
+// (fem relativeOutOfBalance) and the particles' net force over their contact forces (dem
+// forceBalance), both below tolerance. A small kinetic energy is not enough: a heavily damped
+// finger creeps with little of it.
+struct EquilibriumSettings {
+    // On the default finger the membrane's is 0.002 to 0.007 along the ramp and near 0.001 at the
+    // end of a 0.05 s hold, where the tip angle is still 3 deg short of its final value; it falls
+    // below 1e-4 once the angle has settled (within 0.01 deg). 1e-3 ended that hold at once.
+    double tolerance = 1e-4;
+    // Hold the final load past endTime until both residuals are below tolerance, for at most
+    // maxHoldTime (s) more.
+    bool hold = false;
+    double maxHoldTime = 0;
+};
+
 struct ControlSettings {
     double endTime = 0.1;
     double writeInterval = 0.05;
@@ -93,6 +108,7 @@ struct ControlSettings {
     TimeStepSettings timeStep;
     QuasiStaticSettings quasiStatic;
     FailureLimits limits;
+    EquilibriumSettings equilibrium;
 };
 
 enum class ActuationMode { shrinkage, expansion, pneumatic, vacuum };

@@ -110,6 +110,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     // Forces of the initial state: the first sub-step's kick uses them, and stage 2 passes on
     // the reaction of exactly the force each kick used.
     dem_->computeForces();
+    markEquilibriumWindow();
 }
 
 void CoupledSolver::setUpActuation()
@@ -248,6 +249,7 @@ void CoupledSolver::restoreTimeSteps(double demStep, double femStep)
     steps_.dem = demStep;
     steps_.fem = femStep;
     dem_->setTimeStep(demStep);
+    markEquilibriumWindow();   // from the restored state on
 }
 
 void CoupledSolver::advanceCycle(double femStep)
@@ -289,6 +291,8 @@ Diagnostics CoupledSolver::diagnostics() const
     d.femExternalWork = e.externalWork;
     d.eigenstrainWork = e.eigenstrainWork;
     d.femBalanceError = e.relativeBalanceError();
+    d.membraneResidual = fem_->relativeOutOfBalance();
+    d.particleResidual = dem_->forceBalance().relative();
     const auto& list = dem_->neighbourList();
     const auto rowStart = list.rowStart();
     const auto partner = list.partner();
@@ -306,13 +310,15 @@ Diagnostics CoupledSolver::diagnostics() const
         }
     const auto& wall = dem_->triangulatedWall(wallIndex_);
     for (std::size_t i = 0; i < p.size(); ++i) {
-        for (const auto& c : wall.contactsOf(i))
+        for (const auto& c : wall.contactsOf(i)) {
+            d.largestWallOverlap = std::max(d.largestWallOverlap, c.overlap);
             if (c.overlap / p.radius[i] > d.largestOverlapFraction) {
                 d.largestOverlapFraction = c.overlap / p.radius[i];
                 d.largestOverlapParticle = i;
                 d.largestOverlapPartner.reset();
                 d.largestOverlapPoint = {c.point.x, c.point.y, c.point.z};
             }
+        }
         d.largestParticleSpeed = std::max(d.largestParticleSpeed, std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
     }
     return d;

@@ -45,7 +45,15 @@ struct Diagnostics {
     std::size_t largestOverlapParticle = 0;
     std::optional<std::size_t> largestOverlapPartner; // the other particle; none: the membrane
     Eigen::Vector3d largestOverlapPoint = Eigen::Vector3d::Zero(); // on the membrane, if there
+    // The deepest a particle reaches into the membrane (its wall contact's overlap), m: the
+    // membrane's compliance is in its elements; this much more is the contact law's own.
+    double largestWallOverlap = 0;
     double largestParticleSpeed = 0;
+    // Equilibrium by force residual (EquilibriumSettings): the membrane's out-of-balance force over
+    // its loads and reactions, the particles' net force over their contact forces and weight, both
+    // as means since markEquilibriumWindow() (fem relativeOutOfBalance, dem forceBalance).
+    double membraneResidual = 0, particleResidual = 0;
+    bool inEquilibrium(double tolerance) const { return membraneResidual < tolerance && particleResidual < tolerance; }
     std::size_t particleContacts = 0;
     double kineticToInternal() const
     {
@@ -76,6 +84,13 @@ public:
     std::int64_t cycles() const { return fem_->stepCount(); }
     const TimeSteps& timeSteps() const { return steps_; }
     Diagnostics diagnostics() const;
+    // Starts the window over which diagnostics() averages the force residuals (the caller marks
+    // it after each look; the constructor and restoreTimeSteps mark it too).
+    void markEquilibriumWindow()
+    {
+        fem_->markResidualWindow();
+        dem_->markForceWindow();
+    }
     // Throws SimulationFailure naming what failed and what to change: the checks below, in order.
     void checkHealth(const Diagnostics& d) const;
     // A particle position or velocity is NaN or infinite (the DEM step above its stable limit).

@@ -1,5 +1,6 @@
 #include "dem/DemSimulation.hpp"
 
+#include <utility>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -117,6 +118,66 @@ double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
                 energy += hertzEnergy(elasticity_(p.material[i], mesh.wall.material()), p.radius[i], c.overlap);
     }
     return energy;
+}
+
+void DemSimulation::markForceWindow()
+{
+    const ParticleData& p = std::as_const(*this).particles();
+    forceWindow_ = std::move(newerForceWindow_);
+    auto& w = newerForceWindow_;
+    w.time = time_;
+    w.position.resize(p.size());
+    w.velocity.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        w.position[i] = p.position(i);
+        w.velocity[i] = p.velocity(i);
+    }
+    if (forceWindow_.position.size() != p.size()) forceWindow_ = w;
+}
+
+DemSimulation::ForceBalance DemSimulation::forceBalance() const
+{
+    const ParticleData& p = particles();
+    const auto hertzForce = [](const PairElasticity& e, double effectiveRadius, double overlap) {
+        return 4.0 / 3.0 * e.effectiveModulus * std::sqrt(effectiveRadius * overlap) * overlap;
+    };
+    std::vector<double> contact(p.size(), 0.0);
+    const auto rowStart = neighbours_.rowStart();
+    const auto partner = neighbours_.partner();
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+        for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(partner[k]);
+            const double overlap = p.radius[i] + p.radius[j] - norm(p.position(i) - p.position(j));
+            if (overlap <= 0.0)
+                continue;
+            const double f = hertzForce(elasticity_(p.material[i], p.material[j]), reducedValue(p.radius[i], p.radius[j]), overlap);
+            contact[i] += f;
+            contact[j] += f;
+        }
+    const auto& w = forceWindow_;
+    const double span = time_ - w.time;
+    const bool windowed = span > 0 && w.position.size() == p.size();
+    ForceBalance balance;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (const auto& plane : planes_) {
+            const double overlap = p.radius[i] - plane.signedDistance(p.position(i));
+            if (overlap > 0.0)
+                contact[i] += hertzForce(elasticity_(p.material[i], plane.material), p.radius[i], overlap);
+        }
+        for (const auto& mesh : meshes_)
+            for (const auto& c : mesh.wall.contactsOf(i))
+                contact[i] += hertzForce(elasticity_(p.material[i], mesh.wall.material()), p.radius[i], c.overlap);
+        // The weight counts among the forces to balance: a falling particle is not at rest.
+        const Vec3 weight = p.mass[i] * settings_.gravity;
+        const double scale = contact[i] + std::sqrt(squaredNorm(weight));
+        balance.contact += scale * scale;
+        const Vec3 mean = windowed ? (p.mass[i] / span) * ((p.velocity(i) - w.velocity[i]) + velocityDrag_ * (p.position(i) - w.position[i]))
+                                   : p.force(i) + weight;
+        balance.net += squaredNorm(mean);
+    }
+    balance.net = std::sqrt(balance.net);
+    balance.contact = std::sqrt(balance.contact);
+    return balance;
 }
 
 std::size_t DemSimulation::particleContactCount() const

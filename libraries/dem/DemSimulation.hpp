@@ -112,6 +112,19 @@ public:
     // contacts of that chamber's particles (a pair counted once, as its first particle's).
     [[nodiscard]] double contactElasticEnergy(std::optional<int> chamber = std::nullopt) const;
     [[nodiscard]] std::size_t particleContactCount() const;
+    // The particles' equilibrium: the norm of their net forces (contacts and weight; the drag is
+    // velocity's and vanishes at rest), against the norm of each particle's sum of elastic (Hertz)
+    // normal contact force magnitudes, walls included, and its weight. A particle touching nothing
+    // with gravity off is at rest (a rattler). The net forces are means over the steps since
+    // the mark before the last markForceWindow(), from each particle's momentum balance m (dv + drag dx) / dt (a stiff
+    // contact's vibration carries large forces with little energy, and averages out; a drift
+    // does not); before any step of the window, the current forces.
+    void markForceWindow();
+    struct ForceBalance {
+        double net = 0, contact = 0;
+        [[nodiscard]] double relative() const { return contact > 0 ? net / contact : 0.0; }
+    };
+    [[nodiscard]] ForceBalance forceBalance() const;
 
 private:
     struct MeshWall {
@@ -171,6 +184,8 @@ private:
     std::vector<WallContactScratch> scratch_; // one per thread
     double time_ = 0.0;
     double velocityDrag_ = 0.0; // 1/s
+    // The last two marks (as fem ExplicitSolver's residual window): the mean runs from the older.
+    struct ForceWindow { double time = 0; std::vector<Vec3> position, velocity; } forceWindow_, newerForceWindow_;
     bool forcesCurrent_ = false;
     bool contactSearchStale_ = true;
 };

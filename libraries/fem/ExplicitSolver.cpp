@@ -98,6 +98,33 @@ double ExplicitSolver::dampingCoefficient() const
     return options_.massDamping + (options_.adaptiveDamping ? state_.adaptiveDamping : 0.0);
 }
 
+void ExplicitSolver::markResidualWindow()
+{
+    residualWindow_ = std::move(newerResidualWindow_);
+    newerResidualWindow_ = {state_.time, state_.position, state_.velocity};
+    if (residualWindow_.position.size() != mass_.size()) residualWindow_ = newerResidualWindow_;
+}
+
+double ExplicitSolver::relativeOutOfBalance() const
+{
+    const double scale = std::hypot(externalNorm_, reactionNorm_);
+    if (!(scale > 0)) return 0.0;
+    const auto& w = residualWindow_;
+    const double span = state_.time - w.time;
+    if (!(span > 0) || w.position.size() != mass_.size()) return outOfBalance_ / scale;
+    const double alpha = dampingCoefficient();
+    const NodalVectors& x = state_.position;
+    const NodalVectors& v = state_.velocity;
+    double squared = 0;
+    for (std::size_t i = 0; i < mass_.size(); ++i) {
+        if (bodyOfNode_[i] >= 0) continue;
+        const Eigen::Vector3d mean = mass_[i] * ((v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i])) / span;
+        for (int c = 0; c < 3; ++c)
+            if (!(constrained_[i] & (1u << c))) squared += mean(c) * mean(c);
+    }
+    return std::sqrt(squared) / scale;
+}
+
 int ExplicitSolver::threadCount() const { return options_.threads > 0 ? options_.threads : omp_get_max_threads(); }
 
 double ExplicitSolver::totalMass() const

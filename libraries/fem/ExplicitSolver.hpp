@@ -9,6 +9,7 @@
 //   fem.addEigenstrain(membraneElements, paperShrinkage(1.0));
 //   for (...) { add particle reactions into fem.externalForces(); fem.step(dt); read fem.positions(); }
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -127,6 +128,21 @@ public:
     // of the external force there: their ratio is the convergence measure of a quasi-static run.
     double outOfBalanceForce() const { return outOfBalance_; }
     double externalForceNorm() const { return externalNorm_; }
+    // The reactions of the prescribed components (what the clamp holds), norm at t_n.
+    double reactionForceNorm() const { return reactionNorm_; }
+    // The equilibrium measure of a quasi-static run: the out-of-balance force over the forces the
+    // membrane carries (the external loads and the reactions together), as a mean over the steps
+    // since the mark before the last markResidualWindow() (the window spans one to two intervals
+    // between marks). Why a mean: the instantaneous out-of-balance force of an explicit
+    // run is dominated by vibrations near the step limit, which carry force m omega^2 x with
+    // almost no energy (the default finger: 0.017 of its loads at E_kin/E_int 2e-5 over windows of a
+    // few cycles, 0.002 over windows of 200 and more); a creep, alpha M v, persists in the mean. The mean needs no per-step work: over
+    // the free nodes it is the momentum balance M (dv + alpha dx) / dt of the window (the mass
+    // damping alpha of now; the end board's nodes are left out). Under heavy damping a creeping
+    // membrane has little kinetic energy but this residual shows it. Falls back to the
+    // instantaneous value before any step of the window; 0 when nothing loads the membrane.
+    void markResidualWindow();
+    double relativeOutOfBalance() const;
     const RigidBodyState& rigidBody(std::size_t index) const { return state_.rigidBodies.at(index); }
     std::span<const double> nodalMasses() const { return mass_; }
     double addedMass() const { return addedMass_; }   // by mass scaling, kg
@@ -255,7 +271,10 @@ private:
     double bodyDissipation_ = 0, bodyOutOfBalance_ = 0, bodyExternal_ = 0, bodyStiffnessQuotient_ = 0, bodyMassQuotient_ = 0;   // per-step scratch of advanceRigidBodies
     ElementResults results_;
     double energyFloor_ = 0;
-    double outOfBalance_ = 0, externalNorm_ = 0, kineticGrowth_ = 0;
+    double outOfBalance_ = 0, externalNorm_ = 0, reactionNorm_ = 0, kineticGrowth_ = 0;
+    // The last two marks: the mean runs from the older one, so that it always spans at least one
+    // interval between marks, however soon after a mark it is asked for.
+    struct ResidualWindow { double time = 0; NodalVectors position, velocity; } residualWindow_, newerResidualWindow_;
     // Cache of the power-iteration limit and the element estimate it was computed with; reset
     // when boundary conditions change, saved with the state (SolverState).
     mutable double calibratedCriticalStep_ = 0, calibrationElementEstimate_ = 0;

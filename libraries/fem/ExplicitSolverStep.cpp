@@ -190,15 +190,19 @@ void ExplicitSolver::step(double dt)
     const NodalVectors& fintPrevious = state_.previousInternalForce;
     const NodalVectors& dampingPrevious = state_.previousDampingForce;
     NodalVectors& dampingNow = dampingForce_;
-    const std::array<double, 8> workAndDamping = deterministicSum<8>(nNodes, threads, [&](std::size_t i) {
+    const std::array<double, 9> workAndDamping = deterministicSum<9>(nNodes, threads, [&](std::size_t i) {
         const Eigen::Vector3d old = v[i];
         const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
-        if (bodyOfNode_[i] >= 0) return std::array<double, 8>{work, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        if (bodyOfNode_[i] >= 0) return std::array<double, 9>{work, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
         const double m = mass_[i];
         Eigen::Vector3d residual = fext[i] - fint[i];
         Eigen::Vector3d applied = fext[i];
+        double reactionSquared = 0;   // a prescribed component's reaction: the force it takes to hold it
         for (int c = 0; c < 3; ++c)
-            if (constrained_[i] & (1u << c)) residual(c) = applied(c) = 0.0;
+            if (constrained_[i] & (1u << c)) {
+                reactionSquared += fint[i](c) * fint[i](c);
+                residual(c) = applied(c) = 0.0;
+            }
         const Eigen::Vector3d accel = (fext[i] - fint[i]) / m;
         const Eigen::Vector3d updated = ((1 - damp) * old + dtAverage * accel) / (1 + damp);
         v.x[i] = updated.x();
@@ -220,9 +224,9 @@ void ExplicitSolver::step(double dt)
         // Underwood's Rayleigh quotient of the last increment: dx.K dx ~ dx.(fint_n - fint_(n-1)).
         const Eigen::Vector3d increment = dtPrevious * old;
         const Eigen::Vector3d stiffnessTimesIncrement = fint[i] - fintPrevious[i];
-        return std::array<double, 8>{work, -dampingWork, residual.squaredNorm(),
+        return std::array<double, 9>{work, -dampingWork, residual.squaredNorm(),
                                      applied.squaredNorm(), products.sum(), freeKinetic,
-                                     increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm()};
+                                     increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm(), reactionSquared};
     });
     for (std::size_t k = 0; k < constraints_.size(); ++k)
         component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
@@ -245,6 +249,7 @@ void ExplicitSolver::step(double dt)
     double outOfBalanceSquared = workAndDamping[2], externalSquared = workAndDamping[3];
     outOfBalance_ = std::sqrt(outOfBalanceSquared + bodyOutOfBalance_);
     externalNorm_ = std::sqrt(externalSquared + bodyExternal_);
+    reactionNorm_ = std::sqrt(workAndDamping[8]);
     kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
         return std::array<double, 1>{bodyOfNode_[i] >= 0 ? 0.0 : 0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
     })[0];

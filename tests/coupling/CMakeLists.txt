@@ -16,3 +16,8 @@ target_link_libraries(selfContactTests PRIVATE softgrain::coupling GTest::gtest_
 target_compile_definitions(selfContactTests PRIVATE GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>" SOFTGRAIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(selfContactTests gripperMesh)
 gtest_discover_tests(selfContactTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+# Equilibrium by force residual (the membrane's out-of-balance force, the particles' net force).
+add_executable(equilibriumTests EquilibriumTest.cpp)
+target_link_libraries(equilibriumTests PRIVATE softgrain::coupling GTest::gtest_main)
+gtest_discover_tests(equilibriumTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -154,21 +154,8 @@ TEST(CoupledSolver, SoftPlateSinksAsItsBendingStiffnessSays)
 {
     const double L = 0.05, h = 0.0025, b = 0.01, E = 1e7, nu = 0.3, rho = 950, g = 9.81;
     const auto plate = mesh::boxMesh({0.0, -0.5 * b, 0.0}, {L, b, h}, {40, 1, 2});   // origin and size
-    auto s = baseSettings(0.5, 0.5, -1e-9, 1.0);
-    s.membrane.materialModel = "stVenantKirchhoff";
-    s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(E, nu);
+    auto s = coupledTests::tungstenOnPlateSettings(E);
     s.membrane.density = rho;
-    s.membrane.contactYoungsModulus = E;
-    s.membrane.contactPoissonRatio = nu;
-    s.particleMaterials = {{"tungsten", 19300, 2.91e9, 0.38}};
-    // The bent plate slopes by ~0.05 rad under the sphere: rolling resistance keeps it in place
-    // (friction alone stops sliding, not rolling).
-    s.contactSelection = {"hertz", "restitution", "mindlin", "constantTorque"};
-    dem::ModelCoefficients c;
-    c.set("restitution", 0.5);
-    c.set("friction", 0.5);
-    c.set("rollingFriction", 0.3);
-    s.contact = dem::makeContactModel(s.contactSelection, c);
     s.boundary = {"xmin", "", {"zmax"}};
     s.control.gravity = {0, 0, -g};
     // About critical damping of the loaded plate's first mode (omega ~ 70 rad/s).

@@ -33,4 +33,24 @@ inline coupling::CaseSettings softMembraneSettings(double restitution = 0.5, dou
     return s;
 }
 
+// A tungsten sphere on a St Venant-Kirchhoff plate of Young's modulus E (nu 0.3, its own modulus
+// as the wall): Hertz, restitution 0.5, Mindlin friction 0.5, and rolling resistance 0.3, which
+// keeps the sphere in place on a bent plate (friction alone stops sliding, not rolling).
+inline coupling::CaseSettings tungstenOnPlateSettings(double E)
+{
+    auto s = softMembraneSettings(0.5, 0.5);
+    s.membrane.materialModel = "stVenantKirchhoff";
+    s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(E, 0.3);
+    s.membrane.contactYoungsModulus = E;
+    s.membrane.contactPoissonRatio = 0.3;
+    s.particleMaterials = {{"tungsten", 19300, 2.91e9, 0.38}};
+    s.contactSelection = {"hertz", "restitution", "mindlin", "constantTorque"};
+    dem::ModelCoefficients c;
+    c.set("restitution", 0.5);
+    c.set("friction", 0.5);
+    c.set("rollingFriction", 0.3);
+    s.contact = dem::makeContactModel(s.contactSelection, c);
+    return s;
+}
+
 } // namespace softgrain::coupledTests

@@ -11,7 +11,9 @@
 //     once every input has been read). Stops with a clear message, keeping the last good
 //     time directory, on NaN, energy growth, an inverted element, excessive overlap, particles
 //     escaping the membrane or the membrane touching itself (not modelled). SIGINT/SIGTERM write
-//     the current state and stop cleanly.
+//     the current state and stop cleanly. Reports equilibrium by force residual (the membrane's
+//     out-of-balance force, the particles' net force) in each progress line and at the end, and
+//     can hold the final load until it is reached (controlDict equilibrium).
 //
 // Usage
 //     demFemSolver [-case DIR] [-latestTime] [-overwrite]
@@ -21,6 +23,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "core/Application.hpp"
 #include "core/CaseLock.hpp"
@@ -206,8 +209,21 @@ int main(int argc, char* argv[])
                     q.particleStiffnessScaling, q.membraneDamping, q.particleDamping);
         const double endTime = settings.control.endTime;
         const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps
-        std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n\n", endTime, totalCycles,
+        std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n", endTime, totalCycles,
                     totalCycles * steps.subCycles);
+        const auto& equilibrium = settings.control.equilibrium;
+        // A run that ends during the ramp (a pipeline check, a look at the start) has no final
+        // load to hold.
+        const bool hold = equilibrium.hold && endTime >= settings.actuation.actuationTime * (1 - 1e-12);
+        if (equilibrium.hold && !hold)
+            std::printf("Equilibrium hold off: endTime %g s ends the run during the actuation (actuationTime %g s), before there is a final load to hold\n",
+                        endTime, settings.actuation.actuationTime);
+        if (hold)
+            std::printf("Equilibrium hold: from endTime on, the final load is held until the membrane's and the particles' force residuals are below %g, "
+                        "for at most %g s more (controlDict equilibrium)\n\n", equilibrium.tolerance, equilibrium.maxHoldTime);
+        else
+            std::printf("Equilibrium: force residuals reported against a tolerance of %g (controlDict equilibrium; hold yes holds the load until reached)\n\n",
+                        equilibrium.tolerance);
 
         // -overwrite: the later results go only now, when every input has been read and checked.
         for (const auto& t : later) theCase.removeTime(t.name);
@@ -235,12 +251,19 @@ int main(int argc, char* argv[])
                 io::writeMembrane(dir / "membrane", membrane);
             });
         }
+        // The run ends at endTime or, holding for equilibrium, once it is reached after endTime
+        // (checked with the health checks), at the latest maxHoldTime later.
+        const double lastTime = hold ? endTime + equilibrium.maxHoldTime : endTime;
+        const auto reached = [&](double t) { return solver.time() >= t - 1e-9 * steps.fem; };
+        std::optional<coupling::Diagnostics> last;
+        struct { double overlap = 0, wall = 0; } deepest;   // over the health checks of the run
         try {
-            while (solver.time() < endTime - 1e-9 * steps.fem) {
+            while (!reached(lastTime)) {
+                if (last && reached(endTime) && last->inEquilibrium(equilibrium.tolerance)) break;
                 if (solver.timeStepCheckDue() && solver.updateTimeSteps())
                     std::printf("Time steps shortened to DEM %.4g s, FEM %.4g s: the membrane's stable step fell as it deformed\n", steps.dem, steps.fem);
                 // Land exactly on the next write time, without leaving a sliver of a step.
-                const double remaining = std::min(nextWrite, endTime) - solver.time();
+                const double remaining = std::min(nextWrite, reached(endTime) ? lastTime : endTime) - solver.time();
                 double step = steps.fem;
                 if (remaining <= step * (1 + 1e-9)) step = remaining;
                 else if (remaining < 2 * step) step = 0.5 * remaining;
@@ -248,19 +271,31 @@ int main(int argc, char* argv[])
                 const auto now = std::chrono::steady_clock::now();
                 const bool writeNow = solver.time() >= nextWrite - 1e-9 * steps.fem;
                 const bool progressNow = std::chrono::duration<double>(now - lastProgress).count() >= settings.control.progressInterval;
+                last.reset();
                 if (writeNow || progressNow || solver.cycles() % 200 == 0) {
                     const auto d = solver.diagnostics();
                     solver.checkHealth(d);
+                    // Windows of whole 200-cycle intervals (the residuals average over one or two),
+                    // and the hold decided only there: progress lines come at wall-clock times,
+                    // and a restarted run must end where the uninterrupted one does.
+                    if (solver.cycles() % 200 == 0) {
+                        solver.markEquilibriumWindow();
+                        last = d;
+                    }
+                    deepest.overlap = std::max(deepest.overlap, d.largestOverlapFraction);
+                    deepest.wall = std::max(deepest.wall, d.largestWallOverlap);
                     if (writeNow || progressNow) {
                         const double elapsed = std::chrono::duration<double>(now - wallStart).count();
-                        const double done = (solver.time() - startTime) / (endTime - startTime);
+                        const double done = std::min(1.0, (solver.time() - startTime) / (endTime - startTime));
                         // The escape count costs a sweep over every cavity face: at writes only.
                         const std::size_t outside = writeNow ? solver.particlesOutside() : 0;
-                        std::printf("t = %.5g s  cycle %lld  %5.1f%%  left %s  E_kin/E_int %.3g  E_kin dem %.3g J fem %.3g J  E_int fem %.3g J  contact %.3g J  "
-                                    "FEM balance %.2g  overlap %.3g r  v_max %.3g m/s%s\n",
-                                    solver.time(), static_cast<long long>(solver.cycles()), 100 * done, duration(elapsed / std::max(done, 1e-9) * (1 - done)).c_str(),
+                        const std::string left = reached(endTime) ? std::string("holding for equilibrium") : "left " + duration(elapsed / std::max(done, 1e-9) * (1 - done));
+                        std::printf("t = %.5g s  cycle %lld  %5.1f%%  %s  E_kin/E_int %.3g  E_kin dem %.3g J fem %.3g J  E_int fem %.3g J  contact %.3g J  "
+                                    "FEM balance %.2g  residual fem %.2g dem %.2g  overlap %.3g r  wall %.3g mm  v_max %.3g m/s%s\n",
+                                    solver.time(), static_cast<long long>(solver.cycles()), 100 * done, left.c_str(),
                                     d.kineticToInternal(), d.demKinetic, d.femKinetic, d.femInternal, d.contactElastic, d.femBalanceError,
-                                    d.largestOverlapFraction, d.largestParticleSpeed, writeNow ? ("  outside " + std::to_string(outside)).c_str() : "");
+                                    d.membraneResidual, d.particleResidual, d.largestOverlapFraction, 1e3 * d.largestWallOverlap, d.largestParticleSpeed,
+                                    writeNow ? ("  outside " + std::to_string(outside)).c_str() : "");
                         std::fflush(stdout);
                         if (outside > 0)
                             throw coupling::SimulationFailure(std::to_string(outside) + " particles have escaped through the membrane by t = "
@@ -291,6 +326,24 @@ int main(int argc, char* argv[])
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::printf("\nEnd: t = %g s after %lld FEM and %lld DEM steps in %s wall time\n", solver.time(), static_cast<long long>(solver.cycles()),
                     static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());
+        std::printf("Largest overlaps (at the health checks, every 200 cycles): %.3g of a radius, into the membrane %.3g mm\n", deepest.overlap,
+                    1e3 * deepest.wall);
+        // The residuals over the last 200 to 400 cycles.
+        const auto final = solver.diagnostics();
+        const bool balanced = final.inEquilibrium(equilibrium.tolerance);
+        std::printf("Equilibrium at t = %g s: membrane out-of-balance force %.3g of its loads and reactions, particles' net force %.3g of their contact forces, "
+                    "E_kin/E_int %.3g: %s (tolerance %g)\n",
+                    solver.time(), final.membraneResidual, final.particleResidual, final.kineticToInternal(),
+                    balanced ? "in equilibrium" : "NOT in equilibrium", equilibrium.tolerance);
+        if (!balanced) {
+            const bool midRamp = solver.time() < settings.actuation.actuationTime;
+            std::printf("Warning: not in equilibrium at the end: %s. Its results are a snapshot of a moving finger, not a quasi-static answer; %s\n",
+                        midRamp ? "the run ended during the actuation ramp" : (hold ? "the hold reached equilibrium/maxHoldTime first" : "the finger is still moving"),
+                        midRamp ? "run to the end of the actuation (endTime >= actuationTime)"
+                                : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp it closer to critical (quasiStatic/membraneDamping)");
+        } else if (hold && solver.time() > endTime + 1e-9 * steps.fem) {
+            std::printf("Equilibrium reached %g s after endTime (held)\n", solver.time() - endTime);
+        }
         std::printf("Membrane critical step calibrated %d times (power iterations of 50 x 2 force evaluations)\n",
                     solver.fem().calibrationCount());
         return 0;

@@ -338,7 +338,7 @@ int main(int argc, char* argv[])
         if (!balanced) {
             const bool midRamp = solver.time() < settings.actuation.actuationTime;
             std::printf("Warning: not in equilibrium at the end: %s. Its results are a snapshot of a moving finger, not a quasi-static answer; %s\n",
-                        midRamp ? "the run ended during the actuation ramp" : (hold ? "the hold reached equilibrium/maxHoldTime first" : "the finger is still moving"),
+                        midRamp ? "the run ended during the actuation ramp" : (hold ? "equilibrium/maxHoldTime ran out first" : "the finger is still moving"),
                         midRamp ? "run to the end of the actuation (endTime >= actuationTime)"
                                 : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp it closer to critical (quasiStatic/membraneDamping)");
         } else if (hold && solver.time() > endTime + 1e-9 * steps.fem) {

@@ -1,5 +1,6 @@
 #include "coupling/CaseSettings.hpp"
 
+#include <cstdio>
 #include <iostream>
 #include <map>
 
@@ -107,15 +108,30 @@ MembraneSettings readMembrane(const Dictionary& d)
         m.hourglass.coefficient = h.getOrDefault<double>("coefficient", 1.0);
         if (m.hourglass.coefficient < 0) throw h.error("coefficient", "expected a coefficient >= 0 (0 switches hourglass control off)");
     }
-    // The membrane as a DEM wall: by default its own small-strain modulus (the paper's Hertz
-    // contact with the surface as a sphere of infinite radius).
-    m.contactYoungsModulus = moduli.young;
+    // The membrane as a DEM wall. The elements already carry the membrane's compliance; a Hertz
+    // law with its own small-strain modulus (the paper's choice) lets a particle sink a third of
+    // the wall's thickness into it besides (tutorials/studies/wallContact: 0.67 mm into the 2 mm
+    // wall, and 0.7 deg less bending). By default 100 times that modulus: the tip angle within
+    // 0.1 deg of 10 times it, the overlap 2.6 % of the wall, at no cost in steps (docs/model.md,
+    // "Wall contact stiffness"). youngsModulus, when given, is taken as it is.
+    const double factor = d.found("contact") ? d.subDict("contact").getPositiveOrDefault("modulusFactor", kContactModulusFactor) : kContactModulusFactor;
+    m.contactYoungsModulus = factor * moduli.young;
     m.contactPoissonRatio = moduli.poisson;
+    bool given = false;
     if (d.found("contact")) {
         const Dictionary& c = d.subDict("contact");
-        m.contactYoungsModulus = c.getPositiveOrDefault("youngsModulus", m.contactYoungsModulus);
+        given = c.found("youngsModulus");
+        if (given) {
+            m.contactYoungsModulus = c.getPositive("youngsModulus");
+            c.allowUnread("modulusFactor");
+        }
         if (c.found("poissonRatio")) m.contactPoissonRatio = c.getInRange("poissonRatio", -1.0, 0.5, true, true);
     }
+    if (given)
+        std::printf("Membrane as the particles' wall: Hertz, E = %.4g Pa (given), nu = %g\n", m.contactYoungsModulus, m.contactPoissonRatio);
+    else
+        std::printf("Membrane as the particles' wall: Hertz, E = %.4g Pa (%g times the membrane's small-strain modulus %.4g Pa), nu = %g\n",
+                    m.contactYoungsModulus, factor, moduli.young, m.contactPoissonRatio);
     return m;
 }
 

@@ -17,6 +17,10 @@
 
 namespace softgrain::coupling {
 
+// The membrane's contact modulus as the particles' wall, in multiples of its own small-strain
+// modulus, unless materialProperties membrane/contact gives one (readMembrane).
+inline constexpr double kContactModulusFactor = 100;
+
 struct MembraneSettings {
     std::string materialModel;        // neoHookean | stVenantKirchhoff
     fem::Material material;

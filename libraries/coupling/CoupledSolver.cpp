@@ -222,15 +222,21 @@ std::string CoupledSolver::describeWorstElement() const
 
 bool CoupledSolver::updateTimeSteps()
 {
-    const double stable = fem_->stableTimeStep();
-    if (!(stable > 0) || !std::isfinite(stable))
-        throw SimulationFailure("the membrane's stable time step is " + std::to_string(stable) + " s at t = " + std::to_string(time())
+    const double membraneStable = fem_->stableTimeStep();
+    if (!(membraneStable > 0) || !std::isfinite(membraneStable))
+        throw SimulationFailure("the membrane's stable time step is " + std::to_string(membraneStable) + " s at t = " + std::to_string(time())
                                 + " s: an element has collapsed or inverted (" + describeWorstElement() + "). The load is too large for the "
                                   "membrane (actuation pressure or strain, or a particle pressing on it), or the run is not quasi-static (a "
                                   "longer actuationTime, more membraneDamping)");
-    if (stable < settings_.control.limits.minTimeStepFraction * steps_.femCritical) {
+    // The membrane's nodes against the particles' contacts: a stiff wall contact law
+    // (materialProperties membrane/contact) limits the coupling step as the elements do.
+    const double contactStable = settings_.control.timeStep.femSafetyFactor * dem_->wallContactStepLimit(wallIndex_);
+    stepLimitedByContact_ = contactStable < membraneStable;
+    const double stable = std::min(membraneStable, contactStable);
+    // (A contact that stiffens without end is a particle pressed ever deeper: the overlap check's.)
+    if (membraneStable < settings_.control.limits.minTimeStepFraction * steps_.femCritical) {
         std::ostringstream msg;
-        msg << "the membrane's stable time step collapsed to " << stable << " s at t = " << time() << " s, " << stable / steps_.femCritical
+        msg << "the membrane's stable time step collapsed to " << membraneStable << " s at t = " << time() << " s, " << membraneStable / steps_.femCritical
             << " of its " << steps_.femCritical << " s at the start (failure/minTimeStepFraction " << settings_.control.limits.minTimeStepFraction
             << "): an element is collapsing (" << describeWorstElement() << "). Likely causes: a St Venant-Kirchhoff membrane compressed beyond its limit (use neoHookean), "
                "an actuation strain or pressure too large for the membrane, or a run that is not quasi-static";

@@ -72,6 +72,9 @@ public:
     // The membrane's stable step falls as its elements shrink and distort: re-estimate it and
     // shorten both steps when needed (never lengthen them). Returns true when they changed.
     bool updateTimeSteps();
+    // Whether the last updateTimeSteps found the particles' wall contacts, not the elements, the
+    // tighter limit (DemSimulation::wallContactStepLimit).
+    bool stepLimitedByContact() const { return stepLimitedByContact_; }
     // Whether updateTimeSteps is due after this cycle: every 10 cycles (the estimate is a pass
     // over every element), every cycle once the step has fallen below a tenth of its first
     // value, where a collapsing element thins within a few cycles. (The collapse itself is
@@ -142,6 +145,7 @@ private:
     TimeSteps steps_;
     std::vector<std::string> chamberGroups_;
     double membraneVolume_ = 0;   // reference volume, for the hourglass check's energy floor
+    bool stepLimitedByContact_ = false;
 };
 
 } // namespace softgrain::coupling

@@ -1,5 +1,6 @@
 #include "dem/DemSimulation.hpp"
 
+#include <limits>
 #include <utility>
 #include <algorithm>
 #include <cmath>
@@ -133,6 +134,20 @@ void DemSimulation::markForceWindow()
         w.velocity[i] = p.velocity(i);
     }
     if (forceWindow_.position.size() != p.size()) forceWindow_ = w;
+}
+
+double DemSimulation::wallContactStepLimit(std::size_t index) const
+{
+    const ParticleData& p = particles();
+    const TriangulatedWall& wall = meshes_.at(index).wall;
+    double limit = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (const auto& c : wall.contactsOf(i)) {
+            const double stiffness = 2.0 * elasticity_(p.material[i], wall.material()).effectiveModulus * std::sqrt(p.radius[i] * c.overlap);
+            const double mobility = wall.mobilityAt(c);
+            if (stiffness > 0.0 && mobility > 0.0) limit = std::min(limit, 2.0 / std::sqrt(stiffness * mobility));
+        }
+    return limit;
 }
 
 DemSimulation::ForceBalance DemSimulation::forceBalance() const

@@ -120,6 +120,12 @@ public:
     // contact's vibration carries large forces with little energy, and averages out; a drift
     // does not); before any step of the window, the current forces.
     void markForceWindow();
+    // The longest step at which a deformable wall's nodes stay stable against the current
+    // contacts of triangulated wall `index`: min over contacts of 2 / sqrt(k mobility), k = 2 E*
+    // sqrt(r delta) the Hertz law's normal tangent stiffness and mobility the wall's at the
+    // contact point (TriangulatedWall::mobilityAt). The wall moves once per coupling cycle, so it
+    // is the coupling step this limits; infinity without contacts or node masses.
+    [[nodiscard]] double wallContactStepLimit(std::size_t index) const;
     struct ForceBalance {
         double net = 0, contact = 0;
         [[nodiscard]] double relative() const { return contact > 0 ? net / contact : 0.0; }

@@ -5,3 +5,6 @@ set_tests_properties(caseSweep PROPERTIES ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN
 # packParticles on a small finger: counts, solid fraction, overlaps from 0/particles; refusals.
 add_test(NAME packParticles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packParticles_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/packParticles)
 set_tests_properties(packParticles PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+# A stiff wall contact law cuts the coupling step (demFemSolver), on the shortened default finger.
+add_test(NAME wallContactStep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wallContactStep_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wallContactStep)
+set_tests_properties(wallContactStep PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")

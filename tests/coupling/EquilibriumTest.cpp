@@ -92,3 +92,4 @@ TEST(Equilibrium, AnOverdampedCreepIsNotEquilibriumThoughItsKineticEnergyIsSmall
     EXPECT_GT(creeping.membraneResidual, 10 * kTolerance);   // measured 0.0078, 26 times it
     EXPECT_GT(creep, 1e-5);
 }
+

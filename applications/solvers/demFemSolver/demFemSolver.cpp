@@ -255,13 +255,25 @@ int main(int argc, char* argv[])
         // (checked with the health checks), at the latest maxHoldTime later.
         const double lastTime = hold ? endTime + equilibrium.maxHoldTime : endTime;
         const auto reached = [&](double t) { return solver.time() >= t - 1e-9 * steps.fem; };
+        // The force residuals are means over 1000 to 2000 cycles: on the default finger (about
+        // 0.02 s) the windows' own noise is then below the tolerance once the tip angle has
+        // settled; over 200 to 400 cycles it was as large as the creep still to come.
+        constexpr std::int64_t kWindowCycles = 1000;
         std::optional<coupling::Diagnostics> last;
+        double lastCheckTime = 0;
+        bool heldToEquilibrium = false;
         struct { double overlap = 0, wall = 0; } deepest;   // over the health checks of the run
         try {
             while (!reached(lastTime)) {
-                if (last && reached(endTime) && last->inEquilibrium(equilibrium.tolerance)) break;
+                // Only a window that ends after endTime decides: one that holds the ramp's end does not.
+                if (hold && last && lastCheckTime >= endTime - 1e-9 * steps.fem && last->inEquilibrium(equilibrium.tolerance)) {
+                    heldToEquilibrium = true;
+                    break;
+                }
                 if (solver.timeStepCheckDue() && solver.updateTimeSteps())
-                    std::printf("Time steps shortened to DEM %.4g s, FEM %.4g s: the membrane's stable step fell as it deformed\n", steps.dem, steps.fem);
+                    std::printf("Time steps shortened to DEM %.4g s, FEM %.4g s: %s\n", steps.dem, steps.fem,
+                                solver.stepLimitedByContact() ? "the particles' contacts with the membrane are stiff for its nodes (materialProperties membrane/contact)"
+                                                              : "the membrane's stable step fell as it deformed");
                 // Land exactly on the next write time, without leaving a sliver of a step.
                 const double remaining = std::min(nextWrite, reached(endTime) ? lastTime : endTime) - solver.time();
                 double step = steps.fem;
@@ -271,16 +283,16 @@ int main(int argc, char* argv[])
                 const auto now = std::chrono::steady_clock::now();
                 const bool writeNow = solver.time() >= nextWrite - 1e-9 * steps.fem;
                 const bool progressNow = std::chrono::duration<double>(now - lastProgress).count() >= settings.control.progressInterval;
-                last.reset();
                 if (writeNow || progressNow || solver.cycles() % 200 == 0) {
                     const auto d = solver.diagnostics();
                     solver.checkHealth(d);
-                    // Windows of whole 200-cycle intervals (the residuals average over one or two),
-                    // and the hold decided only there: progress lines come at wall-clock times,
-                    // and a restarted run must end where the uninterrupted one does.
-                    if (solver.cycles() % 200 == 0) {
+                    // Windows of whole kWindowCycles intervals (the residuals average over one or
+                    // two), and the hold decided only there: progress lines come at wall-clock
+                    // times, and a restarted run must end where the uninterrupted one does.
+                    if (solver.cycles() % kWindowCycles == 0) {
                         solver.markEquilibriumWindow();
                         last = d;
+                        lastCheckTime = solver.time();
                     }
                     deepest.overlap = std::max(deepest.overlap, d.largestOverlapFraction);
                     deepest.wall = std::max(deepest.wall, d.largestWallOverlap);
@@ -328,8 +340,8 @@ int main(int argc, char* argv[])
                     static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());
         std::printf("Largest overlaps (at the health checks, every 200 cycles): %.3g of a radius, into the membrane %.3g mm\n", deepest.overlap,
                     1e3 * deepest.wall);
-        // The residuals over the last 200 to 400 cycles.
-        const auto final = solver.diagnostics();
+        // The residuals that ended the hold, or those over the last 1000 to 2000 cycles.
+        const auto final = heldToEquilibrium ? *last : solver.diagnostics();
         const bool balanced = final.inEquilibrium(equilibrium.tolerance);
         std::printf("Equilibrium at t = %g s: membrane out-of-balance force %.3g of its loads and reactions, particles' net force %.3g of their contact forces, "
                     "E_kin/E_int %.3g: %s (tolerance %g)\n",
@@ -341,7 +353,7 @@ int main(int argc, char* argv[])
                         midRamp ? "the run ended during the actuation ramp" : (hold ? "equilibrium/maxHoldTime ran out first" : "the finger is still moving"),
                         midRamp ? "run to the end of the actuation (endTime >= actuationTime)"
                                 : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp it closer to critical (quasiStatic/membraneDamping)");
-        } else if (hold && solver.time() > endTime + 1e-9 * steps.fem) {
+        } else if (heldToEquilibrium) {
             std::printf("Equilibrium reached %g s after endTime (held)\n", solver.time() - endTime);
         }
         std::printf("Membrane critical step calibrated %d times (power iterations of 50 x 2 force evaluations)\n",

@@ -93,11 +93,10 @@ struct FailureLimits {
 // forceBalance), both below tolerance. A small kinetic energy is not enough: a heavily damped
 // finger creeps with little of it.
 struct EquilibriumSettings {
-    // On the default finger the membrane's is 0.002 to 0.007 along the ramp and 6e-4 to 1e-3 at
-    // the end of a 0.05 s hold, where the tip angle is still 3 deg short of its final value; once
-    // settled it lies at 1.5e-4 to 4e-4 (the windows' noise). 3e-4 ends that hold near 0.33 s,
-    // within 0.1 deg of the final angle; 1e-3 ended it at once, 1e-4 never.
-    double tolerance = 3e-4;
+    // On the default finger (its 14 MPa wall contact) the membrane's falls smoothly through the
+    // hold: 6e-4 at endTime with the tip angle 2.9 deg short of its final value, 1.2e-4 0.6 deg
+    // short, 4.4e-5 0.12 deg short, 2.5e-5 0.005 deg short. 5e-5 ends that hold near 0.28 s.
+    double tolerance = 5e-5;
     // Hold the final load past endTime until both residuals are below tolerance, for at most
     // maxHoldTime (s) more.
     bool hold = false;

@@ -17,7 +17,7 @@ using namespace softgrain;
 
 namespace {
 
-constexpr double kTolerance = 3e-4;   // the default of controlDict equilibrium/tolerance
+constexpr double kTolerance = 5e-5;   // the default of controlDict equilibrium/tolerance
 
 // The plate (L = 50 mm, h = 2.5 mm, E = 10 MPa) clamped at x = 0, a 4 mm tungsten sphere near its
 // free end, gravity on; membraneDamping in 1/s (about 140 is critical for the loaded first mode,
@@ -69,7 +69,7 @@ TEST(Equilibrium, AMovingPlateIsNotInEquilibriumARelaxedOneIs)
                 moving.membraneResidual, moving.particleResidual, moving.kineticToInternal(), relaxed.membraneResidual, relaxed.particleResidual,
                 relaxed.kineticToInternal(), creep);
     EXPECT_FALSE(moving.inEquilibrium(kTolerance));
-    EXPECT_GT(moving.membraneResidual, 10 * kTolerance);   // measured 0.011, 37 times it
+    EXPECT_GT(moving.membraneResidual, 10 * kTolerance);   // measured 0.011
     EXPECT_TRUE(relaxed.inEquilibrium(kTolerance));
     EXPECT_LT(creep, 1e-7);
 }
@@ -89,7 +89,7 @@ TEST(Equilibrium, AnOverdampedCreepIsNotEquilibriumThoughItsKineticEnergyIsSmall
                 creeping.membraneResidual, creeping.particleResidual, creeping.kineticToInternal(), creep);
     EXPECT_LT(creeping.kineticToInternal(), 0.01);
     EXPECT_FALSE(creeping.inEquilibrium(kTolerance));
-    EXPECT_GT(creeping.membraneResidual, 10 * kTolerance);   // measured 0.0078, 26 times it
+    EXPECT_GT(creeping.membraneResidual, 10 * kTolerance);   // measured 0.0078
     EXPECT_GT(creep, 1e-5);
 }
 

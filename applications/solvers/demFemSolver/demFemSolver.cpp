@@ -29,6 +29,7 @@
 #include "core/CaseLock.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Provenance.hpp"
+#include "core/TimeLeft.hpp"
 #include "coupling/CaseSettings.hpp"
 #include "coupling/CoupledSolver.hpp"
 #include "coupling/DemStateFile.hpp"
@@ -242,6 +243,8 @@ int main(int argc, char* argv[])
         double nextWrite = start.value + interval;
         double lastWritten = start.value;
         const double startTime = solver.time();
+        const std::int64_t startCycles = solver.cycles();
+        core::TimeLeftEstimate timeLeft;
         if (start.value == 0 && !std::filesystem::exists(theCase.time("0") / "membrane")) {
             // Complete 0/ so that every time directory, the first included, holds the full state.
             theCase.writeTime("0", [&](const std::filesystem::path& dir) {
@@ -255,9 +258,8 @@ int main(int argc, char* argv[])
         // (checked with the health checks), at the latest maxHoldTime later.
         const double lastTime = hold ? endTime + equilibrium.maxHoldTime : endTime;
         const auto reached = [&](double t) { return solver.time() >= t - 1e-9 * steps.fem; };
-        // The force residuals are means over 1000 to 2000 cycles: on the default finger (about
-        // 0.02 s) the windows' own noise is then below the tolerance once the tip angle has
-        // settled; over 200 to 400 cycles it was as large as the creep still to come.
+        // The force residuals are means over 1000 to 2000 cycles (on the default finger about
+        // 0.02 s): long against the vibrations near the step limit, short against the hold.
         constexpr std::int64_t kWindowCycles = 1000;
         std::optional<coupling::Diagnostics> last;
         double lastCheckTime = 0;
@@ -301,7 +303,9 @@ int main(int argc, char* argv[])
                         const double done = std::min(1.0, (solver.time() - startTime) / (endTime - startTime));
                         // The escape count costs a sweep over every cavity face: at writes only.
                         const std::size_t outside = writeNow ? solver.particlesOutside() : 0;
-                        const std::string left = reached(endTime) ? std::string("holding for equilibrium") : "left " + duration(elapsed / std::max(done, 1e-9) * (1 - done));
+                        timeLeft.record(solver.time(), solver.cycles() - startCycles, elapsed);
+                        const std::string left = reached(endTime) ? std::string("holding for equilibrium")
+                                                                  : "left " + duration(timeLeft.secondsLeft(endTime, steps.fem));
                         std::printf("t = %.5g s  cycle %lld  %5.1f%%  %s  E_kin/E_int %.3g  E_kin dem %.3g J fem %.3g J  E_int fem %.3g J  contact %.3g J  "
                                     "FEM balance %.2g  residual fem %.2g dem %.2g  overlap %.3g r  wall %.3g mm  v_max %.3g m/s%s\n",
                                     solver.time(), static_cast<long long>(solver.cycles()), 100 * done, left.c_str(),

@@ -1,0 +1,24 @@
+#include "core/TimeLeft.hpp"
+
+#include <algorithm>
+
+namespace softgrain::core {
+
+void TimeLeftEstimate::record(double simulatedTime, std::int64_t steps, double wallSeconds)
+{
+    if (steps == steps_) return;   // nothing new since the last record
+    previousWall_ = wall_;
+    previousSteps_ = steps_;
+    time_ = simulatedTime;
+    steps_ = steps;
+    wall_ = wallSeconds;
+}
+
+double TimeLeftEstimate::secondsLeft(double endTime, double step) const
+{
+    if (!(step > 0) || time_ >= endTime || steps_ <= previousSteps_) return 0.0;
+    const double costPerStep = (wall_ - previousWall_) / static_cast<double>(steps_ - previousSteps_);
+    return std::max(0.0, (endTime - time_) / step * costPerStep);
+}
+
+} // namespace softgrain::core

@@ -229,8 +229,11 @@ bool CoupledSolver::updateTimeSteps()
                                   "membrane (actuation pressure or strain, or a particle pressing on it), or the run is not quasi-static (a "
                                   "longer actuationTime, more membraneDamping)");
     // The membrane's nodes against the particles' contacts: a stiff wall contact law
-    // (materialProperties membrane/contact) limits the coupling step as the elements do.
-    const double contactStable = settings_.control.timeStep.femSafetyFactor * dem_->wallContactStepLimit(wallIndex_);
+    // (materialProperties membrane/contact) limits the coupling step as the elements do. Half
+    // the limit: it is taken per contact (a node may carry several), and a contact may stiffen
+    // fourfold before the next check (a particle pushed in; at 0.9 of it the 1.5 mm finger
+    // inverted an element right after its overlap had doubled within 140 cycles).
+    const double contactStable = 0.5 * dem_->wallContactStepLimit(wallIndex_);
     stepLimitedByContact_ = contactStable < membraneStable;
     const double stable = std::min(membraneStable, contactStable);
     // (A contact that stiffens without end is a particle pressed ever deeper: the overlap check's.)

@@ -435,6 +435,9 @@ def setup(apps: dict, base: Path) -> None:
     set_value(MESH, "L", "0.048")(base)
     set_value(CONTROL, "endTime", "0.002")(base)
     set_value(CONTROL, "writeInterval", "0.001")(base)
+    # These cases are about inputs and faults, not physics: no hold for equilibrium after endTime
+    # (a held run lasts 100 times longer, and many times that under the sanitizers).
+    set_value(CONTROL, "hold", "no")(base)
     result = subprocess.run([apps["gripperMesh"], "-case", str(base)], capture_output=True, text=True, timeout=120)
     if result.returncode != 0:
         sys.exit(f"gripperMesh failed on the base case:\n{result.stdout}\n{result.stderr}")

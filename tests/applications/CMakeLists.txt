@@ -8,3 +8,6 @@ set_tests_properties(packParticles PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN
 # A stiff wall contact law cuts the coupling step (demFemSolver), on the shortened default finger.
 add_test(NAME wallContactStep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wallContactStep_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wallContactStep)
 set_tests_properties(wallContactStep PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+# demFemSolver's equilibrium report: a run stopped during the actuation ramp is not in equilibrium.
+add_test(NAME equilibriumReport COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/equilibriumReport_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/equilibriumReport)
+set_tests_properties(equilibriumReport PROPERTIES TIMEOUT 300 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")

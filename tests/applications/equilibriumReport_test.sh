@@ -3,14 +3,8 @@
 # actuation ramp 10 ms long): a run stopped at 5 ms, half way up the ramp, ends with
 # "NOT in equilibrium" and says that it ended during the ramp. (That a finger at rest is reported
 # in equilibrium, and a moving or creeping one is not, is tests/coupling/EquilibriumTest.cpp.)
-set -euo pipefail
 project="$1" work="$2"
-. "$project/etc/bashrc"
-. "$project/etc/RunFunctions"
-fail() { echo "FAILED: $*"; exit 1; }
-rm -rf "$work"; mkdir -p "$work"
-cp -r "$project/tutorials/shrinkage/dualChamber" "$work/midRamp"
-cd "$work/midRamp"
+. "$(dirname "$0")/defaultCaseCopy.sh" midRamp
 # The tutorial's own test block, then an end time half way up its ramp.
 SOFTGRAIN_TEST=1 ./Allrun > /dev/null 2>&1 || true   # meshes, packs, runs the shortened case
 [ -f log.packParticles ] || fail "the shortened tutorial did not pack"

@@ -8,14 +8,8 @@
 # (dem DemSimulation::wallContactStepLimit). Checked: demFemSolver cuts its coupling step to that
 # limit and says why, the run ends, and it takes more steps than planned at the elements' step;
 # the tutorial's own contact law keeps the elements' step.
-set -euo pipefail
 project="$1" work="$2"
-. "$project/etc/bashrc"
-. "$project/etc/RunFunctions"
-fail() { echo "FAILED: $*"; exit 1; }
-rm -rf "$work"; mkdir -p "$work"
-cp -r "$project/tutorials/shrinkage/dualChamber" "$work/stiff"
-cd "$work/stiff"
+. "$(dirname "$0")/defaultCaseCopy.sh" stiff
 setEntry constant/materialProperties membrane/contact/youngsModulus 8.73e8
 setEntry constant/materialProperties membrane/contact/poissonRatio 0.38
 SOFTGRAIN_TEST=1 ./Allrun > log.Allrun 2>&1 || { tail -20 log.Allrun; tail -20 log.demFemSolver; fail "the stiff-contact run did not end"; }

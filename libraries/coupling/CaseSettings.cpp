@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "core/Dictionary.hpp"
 #include "coupling/ParticleInputs.hpp"
@@ -108,25 +109,21 @@ MembraneSettings readMembrane(const Dictionary& d)
         m.hourglass.coefficient = h.getOrDefault<double>("coefficient", 1.0);
         if (m.hourglass.coefficient < 0) throw h.error("coefficient", "expected a coefficient >= 0 (0 switches hourglass control off)");
     }
-    // The membrane as a DEM wall. The elements already carry the membrane's compliance; a Hertz
-    // law with its own small-strain modulus (the paper's choice) lets a particle sink a third of
-    // the wall's thickness into it besides (tutorials/studies/wallContact: 0.67 mm into the 2 mm
-    // wall, and 0.7 deg less bending). By default 100 times that modulus: the tip angle within
-    // 0.1 deg of 10 times it, the overlap 2.6 % of the wall, at no cost in steps (docs/model.md,
-    // "Wall contact stiffness"). youngsModulus, when given, is taken as it is.
-    const double factor = d.found("contact") ? d.subDict("contact").getPositiveOrDefault("modulusFactor", kContactModulusFactor) : kContactModulusFactor;
-    m.contactYoungsModulus = factor * moduli.young;
+    // The membrane as a DEM wall: Hertz with kContactModulusFactor times its small-strain modulus
+    // unless the case says otherwise (modulusFactor, or youngsModulus outright). With its own
+    // modulus (the paper's choice) a particle sinks a third of the 2 mm wall's thickness into it
+    // on top of what the elements deform; 100 times it keeps that below 3 % at no cost in steps
+    // (docs/model.md, "Wall contact stiffness").
+    double factor = kContactModulusFactor;
+    std::optional<double> given;
     m.contactPoissonRatio = moduli.poisson;
-    bool given = false;
     if (d.found("contact")) {
         const Dictionary& c = d.subDict("contact");
-        given = c.found("youngsModulus");
-        if (given) {
-            m.contactYoungsModulus = c.getPositive("youngsModulus");
-            c.allowUnread("modulusFactor");
-        }
+        factor = c.getPositiveOrDefault("modulusFactor", factor);
+        if (c.found("youngsModulus")) given = c.getPositive("youngsModulus");
         if (c.found("poissonRatio")) m.contactPoissonRatio = c.getInRange("poissonRatio", -1.0, 0.5, true, true);
     }
+    m.contactYoungsModulus = given ? *given : factor * moduli.young;
     if (given)
         std::printf("Membrane as the particles' wall: Hertz, E = %.4g Pa (given), nu = %g\n", m.contactYoungsModulus, m.contactPoissonRatio);
     else

@@ -88,9 +88,9 @@ struct FailureLimits {
     double minSelfContactGapFraction = 0.1;
 };
 
-// Equilibrium by force residual: the membrane's out-of-balance force over its element forces
-// (fem relativeOutOfBalance) and the particles' net force over their contact forces (dem
-// forceBalance), both below tolerance. A small kinetic energy is not enough: a heavily damped
+// Equilibrium by force residual: the membrane's out-of-balance force over its loads and
+// reactions (fem relativeOutOfBalance) and the particles' net force over their contact forces
+// (dem forceBalance), both below tolerance. A small kinetic energy is not enough: a heavily damped
 // finger creeps with little of it.
 struct EquilibriumSettings {
     // On the default finger (its 14 MPa wall contact) the membrane's falls smoothly through the

@@ -51,7 +51,8 @@ struct Diagnostics {
     double largestParticleSpeed = 0;
     // Equilibrium by force residual (EquilibriumSettings): the membrane's out-of-balance force over
     // its loads and reactions, the particles' net force over their contact forces and weight, both
-    // as means since markEquilibriumWindow() (fem relativeOutOfBalance, dem forceBalance).
+    // as means from the mark before the last markEquilibriumWindow() (fem relativeOutOfBalance,
+    // dem forceBalance).
     double membraneResidual = 0, particleResidual = 0;
     bool inEquilibrium(double tolerance) const { return membraneResidual < tolerance && particleResidual < tolerance; }
     std::size_t particleContacts = 0;
@@ -87,8 +88,9 @@ public:
     std::int64_t cycles() const { return fem_->stepCount(); }
     const TimeSteps& timeSteps() const { return steps_; }
     Diagnostics diagnostics() const;
-    // Starts the window over which diagnostics() averages the force residuals (the caller marks
-    // it after each look; the constructor and restoreTimeSteps mark it too).
+    // Marks a window end for the force residuals of diagnostics(), which average from the mark
+    // before the last one (the caller marks at regular intervals; the constructor and
+    // restoreTimeSteps mark too).
     void markEquilibriumWindow()
     {
         fem_->markResidualWindow();

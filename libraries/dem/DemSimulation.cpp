@@ -85,39 +85,38 @@ void DemSimulation::updateContactSearch(std::optional<bool> particlesBeyondSkin)
     contactSearchStale_ = false;
 }
 
-double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
+template <class Visit>
+void DemSimulation::forEachNormalContact(const ParticleData& p, Visit&& visit) const
 {
-    const ParticleData& p = particles();
-    const auto hertzEnergy = [](const PairElasticity& e, double effectiveRadius, double overlap) {
-        return 8.0 / 15.0 * e.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5);
-    };
-    double energy = 0.0;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
-    const auto counted = [&](std::size_t i) { return !chamber || p.chamber[i] == *chamber; };
-    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i) {
-        if (!counted(i))
-            continue;
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
         for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
             const auto j = static_cast<std::size_t>(partner[k]);
             const double overlap = p.radius[i] + p.radius[j] - norm(p.position(i) - p.position(j));
             if (overlap > 0.0)
-                energy += hertzEnergy(elasticity_(p.material[i], p.material[j]), reducedValue(p.radius[i], p.radius[j]),
-                                      overlap);
+                visit(i, std::optional<std::size_t>(j), elasticity_(p.material[i], p.material[j]), reducedValue(p.radius[i], p.radius[j]), overlap);
         }
-    }
     for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!counted(i))
-            continue;
         for (const auto& plane : planes_) {
             const double overlap = p.radius[i] - plane.signedDistance(p.position(i));
             if (overlap > 0.0)
-                energy += hertzEnergy(elasticity_(p.material[i], plane.material), p.radius[i], overlap);
+                visit(i, std::optional<std::size_t>(), elasticity_(p.material[i], plane.material), p.radius[i], overlap);
         }
         for (const auto& mesh : meshes_)
             for (const auto& c : mesh.wall.contactsOf(i))
-                energy += hertzEnergy(elasticity_(p.material[i], mesh.wall.material()), p.radius[i], c.overlap);
+                visit(i, std::optional<std::size_t>(), elasticity_(p.material[i], mesh.wall.material()), p.radius[i], c.overlap);
     }
+}
+
+double DemSimulation::contactElasticEnergy(std::optional<int> chamber) const
+{
+    const ParticleData& p = particles();
+    double energy = 0.0;
+    forEachNormalContact(p, [&](std::size_t i, std::optional<std::size_t>, const PairElasticity& e, double effectiveRadius, double overlap) {
+        if (!chamber || p.chamber[i] == *chamber)
+            energy += 8.0 / 15.0 * e.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5);
+    });
     return energy;
 }
 
@@ -153,35 +152,18 @@ double DemSimulation::wallContactStepLimit(std::size_t index) const
 DemSimulation::ForceBalance DemSimulation::forceBalance() const
 {
     const ParticleData& p = particles();
-    const auto hertzForce = [](const PairElasticity& e, double effectiveRadius, double overlap) {
-        return 4.0 / 3.0 * e.effectiveModulus * std::sqrt(effectiveRadius * overlap) * overlap;
-    };
+    // Each particle's elastic normal contact forces, summed in magnitude (a pair's on both).
     std::vector<double> contact(p.size(), 0.0);
-    const auto rowStart = neighbours_.rowStart();
-    const auto partner = neighbours_.partner();
-    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
-        for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-            const auto j = static_cast<std::size_t>(partner[k]);
-            const double overlap = p.radius[i] + p.radius[j] - norm(p.position(i) - p.position(j));
-            if (overlap <= 0.0)
-                continue;
-            const double f = hertzForce(elasticity_(p.material[i], p.material[j]), reducedValue(p.radius[i], p.radius[j]), overlap);
-            contact[i] += f;
-            contact[j] += f;
-        }
+    forEachNormalContact(p, [&](std::size_t i, std::optional<std::size_t> j, const PairElasticity& e, double effectiveRadius, double overlap) {
+        const double f = 4.0 / 3.0 * e.effectiveModulus * std::sqrt(effectiveRadius * overlap) * overlap;
+        contact[i] += f;
+        if (j) contact[*j] += f;
+    });
     const auto& w = forceWindow_;
     const double span = time_ - w.time;
     const bool windowed = span > 0 && w.position.size() == p.size();
     ForceBalance balance;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        for (const auto& plane : planes_) {
-            const double overlap = p.radius[i] - plane.signedDistance(p.position(i));
-            if (overlap > 0.0)
-                contact[i] += hertzForce(elasticity_(p.material[i], plane.material), p.radius[i], overlap);
-        }
-        for (const auto& mesh : meshes_)
-            for (const auto& c : mesh.wall.contactsOf(i))
-                contact[i] += hertzForce(elasticity_(p.material[i], mesh.wall.material()), p.radius[i], c.overlap);
         // The weight counts among the forces to balance: a falling particle is not at rest.
         const Vec3 weight = p.mass[i] * settings_.gravity;
         const double scale = contact[i] + std::sqrt(squaredNorm(weight));

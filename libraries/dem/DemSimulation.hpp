@@ -112,13 +112,14 @@ public:
     // contacts of that chamber's particles (a pair counted once, as its first particle's).
     [[nodiscard]] double contactElasticEnergy(std::optional<int> chamber = std::nullopt) const;
     [[nodiscard]] std::size_t particleContactCount() const;
-    // The particles' equilibrium: the norm of their net forces (contacts and weight; the drag is
-    // velocity's and vanishes at rest), against the norm of each particle's sum of elastic (Hertz)
-    // normal contact force magnitudes, walls included, and its weight. A particle touching nothing
-    // with gravity off is at rest (a rattler). The net forces are means over the steps since
-    // the mark before the last markForceWindow(), from each particle's momentum balance m (dv + drag dx) / dt (a stiff
-    // contact's vibration carries large forces with little energy, and averages out; a drift
-    // does not); before any step of the window, the current forces.
+    // The particles' equilibrium (forceBalance): the norm of their net forces (contacts and
+    // weight; the drag is velocity's and vanishes at rest) against the norm of each particle's
+    // sum of elastic (Hertz) normal contact force magnitudes, walls included, and its weight. A
+    // particle touching nothing with gravity off is at rest (a rattler). The net forces are means
+    // over the steps since the mark before the last markForceWindow(), from each particle's
+    // momentum balance m (dv + drag dx) / dt: a stiff contact's vibration carries large forces
+    // with little energy and averages out, a drift does not. Before any step of the window, the
+    // current forces.
     void markForceWindow();
     // The longest step at which a deformable wall's nodes stay stable against the current
     // contacts of triangulated wall `index`: min over contacts of 2 / sqrt(k mobility), k = 2 E*
@@ -133,6 +134,12 @@ public:
     [[nodiscard]] ForceBalance forceBalance() const;
 
 private:
+    // Calls visit(i, j, elasticity, effectiveRadius, overlap) for every touching pair (j: the
+    // other particle) and every particle touching a wall (j: std::nullopt), from the current
+    // positions: the elastic normal (Hertz) contacts that contactElasticEnergy and forceBalance
+    // sum.
+    template <class Visit>
+    void forEachNormalContact(const ParticleData& p, Visit&& visit) const;
     struct MeshWall {
         TriangulatedWall wall;
         WallMotion motion;

@@ -128,18 +128,14 @@ public:
     // of the external force there: their ratio is the convergence measure of a quasi-static run.
     double outOfBalanceForce() const { return outOfBalance_; }
     double externalForceNorm() const { return externalNorm_; }
-    // The reactions of the prescribed components (what the clamp holds), norm at t_n.
-    double reactionForceNorm() const { return reactionNorm_; }
     // The equilibrium measure of a quasi-static run: the out-of-balance force over the forces the
-    // membrane carries (the external loads and the reactions together), as a mean over the steps
-    // since the mark before the last markResidualWindow() (the window spans one to two intervals
-    // between marks). Why a mean: the instantaneous out-of-balance force of an explicit
+    // membrane carries (the external loads and the reactions of its prescribed components), as a
+    // mean over the steps since the mark before the last markResidualWindow() (one to two
+    // intervals between marks). Why a mean: the instantaneous out-of-balance force of an explicit
     // run is dominated by vibrations near the step limit, which carry force m omega^2 x with
-    // almost no energy (the default finger: 0.017 of its loads at E_kin/E_int 2e-5 over windows of a
-    // few cycles, 0.002 over windows of 200 and more); a creep, alpha M v, persists in the mean. The mean needs no per-step work: over
-    // the free nodes it is the momentum balance M (dv + alpha dx) / dt of the window (the mass
-    // damping alpha of now; the end board's nodes are left out). Under heavy damping a creeping
-    // membrane has little kinetic energy but this residual shows it. Falls back to the
+    // almost no energy; a creep, alpha M v, persists in the mean. The mean needs no per-step
+    // work: over the free nodes it is the momentum balance M (dv + alpha dx) / dt of the window
+    // (the mass damping alpha of now; the end board's nodes are left out). Falls back to the
     // instantaneous value before any step of the window; 0 when nothing loads the membrane.
     void markResidualWindow();
     double relativeOutOfBalance() const;

@@ -261,14 +261,13 @@ int main(int argc, char* argv[])
         // The force residuals are means over 1000 to 2000 cycles (on the default finger about
         // 0.02 s): long against the vibrations near the step limit, short against the hold.
         constexpr std::int64_t kWindowCycles = 1000;
-        std::optional<coupling::Diagnostics> last;
-        double lastCheckTime = 0;
+        std::optional<coupling::Diagnostics> held;   // the last window end after endTime
         bool heldToEquilibrium = false;
         struct { double overlap = 0, wall = 0; } deepest;   // over the health checks of the run
         try {
             while (!reached(lastTime)) {
                 // Only a window that ends after endTime decides: one that holds the ramp's end does not.
-                if (hold && last && lastCheckTime >= endTime - 1e-9 * steps.fem && last->inEquilibrium(equilibrium.tolerance)) {
+                if (hold && held && held->inEquilibrium(equilibrium.tolerance)) {
                     heldToEquilibrium = true;
                     break;
                 }
@@ -293,8 +292,7 @@ int main(int argc, char* argv[])
                     // times, and a restarted run must end where the uninterrupted one does.
                     if (solver.cycles() % kWindowCycles == 0) {
                         solver.markEquilibriumWindow();
-                        last = d;
-                        lastCheckTime = solver.time();
+                        if (reached(endTime)) held = d;
                     }
                     deepest.overlap = std::max(deepest.overlap, d.largestOverlapFraction);
                     deepest.wall = std::max(deepest.wall, d.largestWallOverlap);
@@ -345,7 +343,7 @@ int main(int argc, char* argv[])
         std::printf("Largest overlaps (at the health checks, every 200 cycles): %.3g of a radius, into the membrane %.3g mm\n", deepest.overlap,
                     1e3 * deepest.wall);
         // The residuals that ended the hold, or those over the last 1000 to 2000 cycles.
-        const auto final = heldToEquilibrium ? *last : solver.diagnostics();
+        const auto final = heldToEquilibrium ? *held : solver.diagnostics();
         const bool balanced = final.inEquilibrium(equilibrium.tolerance);
         std::printf("Equilibrium at t = %g s: membrane out-of-balance force %.3g of its loads and reactions, particles' net force %.3g of their contact forces, "
                     "E_kin/E_int %.3g: %s (tolerance %g)\n",

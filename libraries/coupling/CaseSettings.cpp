@@ -36,8 +36,12 @@ ControlSettings readControl(const Dictionary& d)
         const Dictionary& t = d.subDict("timeStep");
         static const std::vector<std::string> modes{"automatic", "fixed"};
         c.timeStep.automatic = t.getChoiceOrDefault("mode", modes, "automatic") == "automatic";
-        c.timeStep.subCycles = t.getOrDefault<int>("subCycles", c.timeStep.subCycles);
-        if (c.timeStep.subCycles < 1) throw t.error("subCycles", "expected an integer >= 1 (1 = synchronous DEM and FEM steps)");
+        c.timeStep.autoSubCycles = t.found("subCycles") && t.get<std::string>("subCycles") == "auto";
+        if (c.timeStep.autoSubCycles && !c.timeStep.automatic)
+            throw t.error("subCycles", "auto needs mode automatic (a fixed demTimeStep gives the FEM step only with a number of sub-cycles)");
+        if (!c.timeStep.autoSubCycles) c.timeStep.subCycles = t.getOrDefault<int>("subCycles", c.timeStep.subCycles);
+        if (c.timeStep.subCycles < 1)
+            throw t.error("subCycles", "expected an integer >= 1 (1 = synchronous DEM and FEM steps) or auto (as many as the membrane's step allows)");
         if (c.timeStep.automatic) {
             c.timeStep.demSafetyFactor = t.found("demSafetyFactor") ? t.getInRange("demSafetyFactor", 0, 1, true) : c.timeStep.demSafetyFactor;
             c.timeStep.femSafetyFactor = t.found("femSafetyFactor") ? t.getInRange("femSafetyFactor", 0, 1, true) : c.timeStep.femSafetyFactor;
@@ -49,6 +53,15 @@ ControlSettings readControl(const Dictionary& d)
         const Dictionary& q = d.subDict("quasiStatic");
         auto& s = c.quasiStatic;
         s.membraneMassScaling = q.getPositiveOrDefault("membraneMassScaling", 1.0);
+        s.selectiveMassScaling = q.getPositiveOrDefault("selectiveMassScaling", 1.0);
+        if (s.selectiveMassScaling < 1)
+            throw q.error("selectiveMassScaling", "expected a step factor >= 1 (1: off; mass is only ever added to the deformation modes)");
+        const std::vector<std::string> methods{"consistent", "reciprocal"};
+        s.selectiveMassMethod = q.getChoiceOrDefault("selectiveMassMethod", methods, s.selectiveMassMethod);
+        s.reciprocalSmoothingPasses = q.getOrDefault<int>("reciprocalSmoothingPasses", s.reciprocalSmoothingPasses);
+        if (s.reciprocalSmoothingPasses < 1 || s.reciprocalSmoothingPasses > 64)
+            throw q.error("reciprocalSmoothingPasses", "expected an integer from 1 to 64 (products with the smoothing operator per step)");
+        if (s.selectiveMassScaling > 1) std::cout << "Selecting selective mass scaling " << s.selectiveMassMethod << '\n';
         s.particleDensityScaling = q.getPositiveOrDefault("particleDensityScaling", 1.0);
         s.particleStiffnessScaling = q.getPositiveOrDefault("particleStiffnessScaling", 1.0);
         s.membraneDamping = q.getOrDefault<double>("membraneDamping", 0.0);

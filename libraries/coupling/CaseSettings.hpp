@@ -41,11 +41,17 @@ struct TimeStepSettings {
     double demSafetyFactor = 0.2;     // of the Rayleigh step
     double femSafetyFactor = 0.9;     // of the critical step estimate
     int subCycles = 10;               // DEM steps per FEM step (the paper's 10); 1 = synchronous
+    bool autoSubCycles = false;       // subCycles auto: as many as keep the DEM step at demSafetyFactor
     double fixedDemStep = 0;          // when not automatic
 };
 
 struct QuasiStaticSettings {
     double membraneMassScaling = 1.0;        // multiplies the membrane density (>= 1)
+    // Selective mass scaling (fem/SelectiveMass.hpp): the membrane's stable step raised to this
+    // multiple of its smallest element's by mass on the elements' deformation modes only; 1: off.
+    double selectiveMassScaling = 1.0;
+    std::string selectiveMassMethod = "reciprocal";   // reciprocal | consistent (fem::SolverOptions)
+    int reciprocalSmoothingPasses = 4;
     double particleDensityScaling = 1.0;     // multiplies the particle densities
     double particleStiffnessScaling = 1.0;   // multiplies the particle Young's moduli (<= 1)
     double membraneDamping = 0.0;            // mass-proportional, 1/s

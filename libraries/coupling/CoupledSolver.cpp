@@ -62,6 +62,10 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.density = settings_.membrane.density * q.membraneMassScaling;
     options.timeStepSafetyFactor = settings_.control.timeStep.femSafetyFactor;
     options.massDamping = q.membraneDamping;
+    options.selectiveMassScaling = q.selectiveMassScaling;
+    options.selectiveMassMethod = q.selectiveMassMethod == "consistent" ? fem::SolverOptions::SelectiveMassMethod::consistent
+                                                                         : fem::SolverOptions::SelectiveMassMethod::reciprocal;
+    options.reciprocalSmoothingPasses = q.reciprocalSmoothingPasses;
     options.kineticDamping = q.kineticDamping;
     options.energyBalanceTolerance = settings_.control.limits.energyBalanceTolerance;
     options.threads = 0;
@@ -167,7 +171,14 @@ void CoupledSolver::chooseTimeSteps()
     steps_.rayleigh = particles.size() ? dem::rayleighTimeStep(particles, dem_->materials()) : 1.0;
     steps_.femCritical = fem_->criticalTimeStep();
     const double femStable = fem_->stableTimeStep();
-    if (t.automatic) {
+    if (t.automatic && t.autoSubCycles) {
+        // The membrane's step, and as many DEM sub-steps in it as keep the DEM step at its factor
+        // of the Rayleigh step (a scaled membrane mass allows several times the 10 of the paper).
+        const double demStable = t.demSafetyFactor * steps_.rayleigh;
+        steps_.fem = femStable;   // (the wall contacts' limit is applied at the first check: no contact lists yet)
+        steps_.subCycles = std::max(1, static_cast<int>(std::ceil(steps_.fem / demStable - 1e-9)));
+        steps_.dem = steps_.fem / steps_.subCycles;
+    } else if (t.automatic) {
         steps_.dem = t.demSafetyFactor * steps_.rayleigh;
         steps_.fem = steps_.dem * steps_.subCycles;
         if (steps_.fem > femStable) {   // the membrane limits: shorten both
@@ -257,6 +268,8 @@ void CoupledSolver::restoreTimeSteps(double demStep, double femStep)
     if (!(demStep > 0) || !(femStep > 0)) throw SimulationFailure("restart: time steps must be positive");
     steps_.dem = demStep;
     steps_.fem = femStep;
+    // With subCycles auto the count is the run's own, not what the restart state would choose now.
+    if (settings_.control.timeStep.autoSubCycles) steps_.subCycles = std::max(1, static_cast<int>(std::lround(femStep / demStep)));
     dem_->setTimeStep(demStep);
     markEquilibriumWindow();   // from the restored state on
 }

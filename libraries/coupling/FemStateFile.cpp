@@ -15,8 +15,12 @@ namespace {
 
 // Version 3 added the critical-step calibration at the end (the limit, the element estimate it was
 // made with, the fingerprint of the model it was made for); version 2 files (without it) still
-// read, and their restart calibrates the step again at the restart state.
-constexpr char magic[] = "softgrain fem.state 3\n";
+// read, and their restart calibrates the step again at the restart state. Version 4 added the
+// momenta and accelerations of selective mass scaling (a restart from an older file computes the
+// momenta from the velocities and solves from zero: equal to the uninterrupted run within the
+// solves' tolerance).
+constexpr char magic[] = "softgrain fem.state 4\n";
+constexpr char magicVersion3[] = "softgrain fem.state 3\n";
 constexpr char magicVersion2[] = "softgrain fem.state 2\n";
 
 } // namespace
@@ -24,7 +28,7 @@ constexpr char magicVersion2[] = "softgrain fem.state 2\n";
 // The size of fem::SolverState when this file last listed all its fields (x86-64, libstdc++): a
 // new field changes it, and then the restart file must gain the field too, or restarts would
 // silently lose it.
-static_assert(sizeof(fem::SolverState) == 592 && sizeof(fem::RigidBodyState) == 192,
+static_assert(sizeof(fem::SolverState) == 736 && sizeof(fem::RigidBodyState) == 192,
               "fem::SolverState changed: write and read its new fields in FemStateFile.cpp");
 
 void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
@@ -60,6 +64,8 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
     w.number(s.calibratedCriticalStep);
     w.number(s.calibrationElementEstimate);
     w.word(s.calibrationModel);
+    w.nodal(s.momentum);
+    w.nodal(s.acceleration);
     core::writeFileAtomically(file, w.bytes());
 }
 
@@ -74,10 +80,11 @@ fem::SolverState readFemState(const std::filesystem::path& file)
 
 fem::SolverState parseFemState(const std::string& bytes, const std::string& file)
 {
-    static_assert(sizeof magic == sizeof magicVersion2);
+    static_assert(sizeof magic == sizeof magicVersion2 && sizeof magic == sizeof magicVersion3);
     const bool version2 = bytes.compare(0, sizeof magicVersion2 - 1, magicVersion2) == 0;
-    if (!version2 && bytes.compare(0, sizeof magic - 1, magic) != 0)
-        throw core::InputError({file, 0}, "", "not a softgrain fem.state file of version 2 or 3 (written by another version?)");
+    const bool version3 = bytes.compare(0, sizeof magicVersion3 - 1, magicVersion3) == 0;
+    if (!version2 && !version3 && bytes.compare(0, sizeof magic - 1, magic) != 0)
+        throw core::InputError({file, 0}, "", "not a softgrain fem.state file of version 2, 3 or 4 (written by another version?)");
     Reader r(bytes.substr(sizeof magic - 1), file);
     fem::SolverState s;
     s.time = r.number();
@@ -118,6 +125,12 @@ fem::SolverState parseFemState(const std::string& bytes, const std::string& file
         if (!valid(s.calibratedCriticalStep) || !valid(s.calibrationElementEstimate) ||
             (s.calibratedCriticalStep > 0) != (s.calibrationElementEstimate > 0))
             throw r.error("a critical-step calibration that is negative, not finite or half missing");
+    }
+    if (!version2 && !version3) {
+        s.momentum = r.nodal();
+        s.acceleration = r.nodal();
+        for (const auto* v : {&s.momentum, &s.acceleration})
+            if (v->size() != 0 && v->size() != s.position.size()) throw r.error("momenta or accelerations for another node count than the positions");
     }
     r.requireEnd();
     return s;

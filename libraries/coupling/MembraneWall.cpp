@@ -38,8 +38,9 @@ MembraneWall::MembraneWall(const mesh::HexMesh& mesh, const std::vector<std::str
 dem::TriangulatedWall MembraneWall::makeWall(const fem::ExplicitSolver& fem) const
 {
     dem::TriangulatedWall wall(x_, y_, z_, triangles_, material_);
-    // The membrane's lumped masses (mass scaling included), for the contacts' reduced mass.
-    const auto m = fem.nodalMasses();
+    // The mass a contact on each node moves (lumped, or with selective mass scaling the point-load
+    // mass; mass scaling included): the contacts' reduced mass and their step limit.
+    const auto m = fem.pointLoadMasses();
     std::vector<double> mass;
     mass.reserve(meshNode_.size());
     for (const auto n : meshNode_) mass.push_back(m[static_cast<std::size_t>(n)]);

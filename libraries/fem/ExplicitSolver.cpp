@@ -16,13 +16,6 @@ namespace softgrain::fem {
 
 using namespace detail;
 
-void NodalVectors::setZero()
-{
-    std::fill(x.begin(), x.end(), 0.0);
-    std::fill(y.begin(), y.end(), 0.0);
-    std::fill(z.begin(), z.end(), 0.0);
-}
-
 void ExplicitSolver::ElementResults::resize(std::size_t n)
 {
     for (auto* v : {&strainEnergy, &hourglassEnergy, &hourglassPower, &eigenstrainSensitivity, &minJacobian}) v->assign(n, 0.0);
@@ -43,6 +36,9 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
 
     const double pWave = moduli_.pWave();
     double totalVolume = 0;
+    const bool selective = options_.selectiveMassScaling > 1;
+    if (!(options_.selectiveMassScaling >= 1)) throw std::invalid_argument("ExplicitSolver: selectiveMassScaling must be >= 1 (1: off)");
+    std::vector<double> elementStep;   // each element's own stable-step estimate, for selective scaling
     for (std::size_t e = 0; e < nElements; ++e) {
         const Matrix38 X = gatherNodes(mesh_.nodes, mesh_.hexes[e]);
         const UniformGradient ug = uniformGradient(X);
@@ -66,10 +62,24 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
         }
         const Eigen::Matrix<double, 1, 8> m = lumpedMasses(X, elementDensity_[e]);
         for (int a = 0; a < 8; ++a) mass_[mesh_.hexes[e][a]] += m(a);
+        if (selective) {
+            elementShare_.push_back({m(0), m(1), m(2), m(3), m(4), m(5), m(6), m(7)});
+            elementStep.push_back(ug.volume / largestFaceArea(X) / std::sqrt(pWave / elementDensity_[e]));
+        }
         if (options_.formulation == Formulation::onePointHourglass)
             onePoint_.push_back(makeOnePointElement(X, moduli_, elementDensity_[e], options_.hourglass));
         else
             full_.push_back(makeFullElement(X));
+    }
+    if (selective) {
+        // Every element's deformation modes slowed to the target step, factor x the smallest.
+        const double target = options_.selectiveMassScaling * *std::min_element(elementStep.begin(), elementStep.end());
+        selectiveBeta_.resize(nElements);
+        for (std::size_t e = 0; e < nElements; ++e)
+            selectiveBeta_[e] = options_.selectiveMassMethod == SolverOptions::SelectiveMassMethod::consistent
+                                    ? std::max(0.0, std::pow(target / elementStep[e], 2) - 1.0)
+                                    : std::pow(options_.selectiveMassScaling, 2) - 1.0;
+        if (options_.reciprocalSmoothingPasses < 1) throw std::invalid_argument("ExplicitSolver: reciprocalSmoothingPasses must be >= 1");
     }
     energyFloor_ = options_.energyCheckFloor > 0 ? options_.energyCheckFloor : 1e-8 * moduli_.young * totalVolume;
 
@@ -105,6 +115,43 @@ void ExplicitSolver::markResidualWindow()
     if (residualWindow_.position.size() != mass_.size()) residualWindow_ = newerResidualWindow_;
 }
 
+std::vector<std::uint8_t> ExplicitSolver::freeComponents() const
+{
+    std::vector<std::uint8_t> free(mass_.size());
+    for (std::size_t i = 0; i < mass_.size(); ++i) free[i] = bodyOfNode_[i] >= 0 ? 0 : static_cast<std::uint8_t>(~constrained_[i] & 7u);
+    return free;
+}
+
+const SelectiveMass* ExplicitSolver::selectiveMass() const
+{
+    if (selectiveBeta_.empty() || options_.selectiveMassMethod != SolverOptions::SelectiveMassMethod::consistent) return nullptr;
+    if (!selectiveMass_) selectiveMass_.emplace(mesh_.hexes, elementShare_, selectiveBeta_, mass_, freeComponents());
+    return &*selectiveMass_;
+}
+
+const ReciprocalMass* ExplicitSolver::reciprocalMass() const
+{
+    if (selectiveBeta_.empty() || options_.selectiveMassMethod != SolverOptions::SelectiveMassMethod::reciprocal) return nullptr;
+    if (!reciprocalMass_)
+        reciprocalMass_.emplace(mesh_.hexes, elementShare_, selectiveBeta_.front(), options_.reciprocalSmoothingPasses, mass_, freeComponents());
+    return &*reciprocalMass_;
+}
+
+std::span<const double> ExplicitSolver::pointLoadMasses() const
+{
+    if (const SelectiveMass* consistent = selectiveMass()) return consistent->pointLoadMasses();
+    if (const ReciprocalMass* reciprocal = reciprocalMass()) return reciprocal->pointLoadMasses();
+    return mass_;
+}
+
+void ExplicitSolver::momentumOf(const NodalVectors& velocity, NodalVectors& momentum) const
+{
+    if (const SelectiveMass* consistent = selectiveMass()) return consistent->multiply(velocity, momentum, threadCount());
+    if (const ReciprocalMass* reciprocal = reciprocalMass()) return reciprocal->momentum(velocity, momentum, threadCount());
+    momentum = NodalVectors(mass_.size());
+    for (std::size_t i = 0; i < mass_.size(); ++i) momentum.set(i, mass_[i] * velocity[i]);
+}
+
 double ExplicitSolver::relativeOutOfBalance() const
 {
     const double scale = std::hypot(externalNorm_, reactionNorm_);
@@ -115,10 +162,20 @@ double ExplicitSolver::relativeOutOfBalance() const
     const double alpha = dampingCoefficient();
     const NodalVectors& x = state_.position;
     const NodalVectors& v = state_.velocity;
+    // With selective mass scaling the momentum is M (dv + alpha dx), M not diagonal.
+    const bool scaled = massIsScaled();
+    NodalVectors momentum;
+    if (scaled) {
+        NodalVectors change(mass_.size());
+        for (std::size_t i = 0; i < mass_.size(); ++i)
+            if (bodyOfNode_[i] < 0) change.set(i, (v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i]));
+        momentumOf(change, momentum);
+    }
     double squared = 0;
     for (std::size_t i = 0; i < mass_.size(); ++i) {
         if (bodyOfNode_[i] >= 0) continue;
-        const Eigen::Vector3d mean = mass_[i] * ((v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i])) / span;
+        const Eigen::Vector3d mean = scaled ? Eigen::Vector3d(momentum[i] / span)
+                                         : Eigen::Vector3d(mass_[i] * ((v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i])) / span);
         for (int c = 0; c < 3; ++c)
             if (!(constrained_[i] & (1u << c))) squared += mean(c) * mean(c);
     }
@@ -140,6 +197,8 @@ double ExplicitSolver::totalMass() const
 void ExplicitSolver::fixNodes(std::span<const std::int32_t> nodes, std::array<bool, 3> components)
 {
     calibratedCriticalStep_ = 0;
+    selectiveMass_.reset();   // its free components change
+    reciprocalMass_.reset();
     for (auto n : nodes)
         for (int c = 0; c < 3; ++c)
             if (components[c]) {
@@ -152,6 +211,8 @@ void ExplicitSolver::fixNodes(std::span<const std::int32_t> nodes, std::array<bo
 void ExplicitSolver::prescribeDisplacement(std::span<const std::int32_t> nodes, int component, TimeFunction displacement)
 {
     calibratedCriticalStep_ = 0;
+    selectiveMass_.reset();   // its free components change
+    reciprocalMass_.reset();
     if (component < 0 || component > 2) throw std::invalid_argument("prescribeDisplacement: component must be 0, 1 or 2");
     displacementLaws_.push_back(std::make_unique<TimeFunction>(std::move(displacement)));
     for (auto n : nodes) {
@@ -166,6 +227,8 @@ void ExplicitSolver::prescribeDisplacement(std::span<const std::int32_t> nodes, 
 std::size_t ExplicitSolver::tieRigidBody(std::span<const std::int32_t> nodes, const RigidBodyProperties& body)
 {
     calibratedCriticalStep_ = 0;
+    selectiveMass_.reset();   // its free components change
+    reciprocalMass_.reset();
     if (nodes.empty()) throw std::invalid_argument("tieRigidBody: empty node set");
     TiedBody tied;
     tied.properties = body;

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -26,20 +27,13 @@
 #include "fem/Errors.hpp"
 #include "fem/Formulation.hpp"
 #include "fem/Material.hpp"
+#include "fem/NodalVectors.hpp"
+#include "fem/ReciprocalMass.hpp"
+#include "fem/SelectiveMass.hpp"
 #include "fem/RigidBody.hpp"
 #include "mesh/HexMesh.hpp"
 
 namespace softgrain::fem {
-
-// Per-node vectors, struct of arrays.
-struct NodalVectors {
-    std::vector<double> x, y, z;
-    explicit NodalVectors(std::size_t n = 0) : x(n, 0.0), y(n, 0.0), z(n, 0.0) {}
-    std::size_t size() const { return x.size(); }
-    Eigen::Vector3d operator[](std::size_t i) const { return {x[i], y[i], z[i]}; }
-    void add(std::size_t i, const Eigen::Vector3d& f) { x[i] += f.x(); y[i] += f.y(); z[i] += f.z(); }
-    void setZero();
-};
 
 using TimeFunction = std::function<double(double time)>;
 
@@ -49,6 +43,15 @@ struct SolverOptions {
     double density = 1000.0;                 // kg/m^3
     double timeStepSafetyFactor = 0.9;       // stableTimeStep() = factor * critical estimate
     double massScalingTargetStep = 0.0;      // > 0: add mass to elements whose critical step is below it
+    // > 1: selective mass scaling to this multiple of the smallest element's stable step, the
+    // elements' rough modes slowed, their translation and the structure's smooth modes kept. 1: off.
+    //   reciprocal: an inverse mass written down directly (ReciprocalMass.hpp), beta = factor^2 - 1,
+    //               reciprocalSmoothingPasses products per step, no solve;
+    //   consistent: Olovsson's mass matrix (SelectiveMass.hpp), beta_e = (factor * smallest / own)^2 - 1,
+    //               a conjugate-gradient solve per step.
+    double selectiveMassScaling = 1.0;
+    enum class SelectiveMassMethod { reciprocal, consistent } selectiveMassMethod = SelectiveMassMethod::reciprocal;
+    int reciprocalSmoothingPasses = 4;
     double massDamping = 0.0;                // alpha [1/s]: damping force -alpha m v
     bool kineticDamping = false;             // dynamic relaxation: zero velocities at kinetic-energy peaks
     // Dynamic relaxation by adaptive critical damping (Underwood 1983): mass damping 2 omega with
@@ -72,6 +75,10 @@ struct SolverState {
     EnergyAccount energy;
     double previousKinetic = 0;
     double pendingDissipation = 0;   // kinetic damping: stopped at t_n, booked at t_(n+1)
+    // Selective mass scaling: the momenta M v_(n-1/2) of the scaled mass (empty: none yet, or no
+    // scaling), and for the consistent mass the accelerations M^-1 f of the last step, the first
+    // guess of the next step's solve.
+    NodalVectors momentum, acceleration;
     // criticalTimeStep()'s last power-iteration limit and the element estimate it was made with
     // (0: none yet), and a fingerprint of the model it was made for (masses, constraints, ties,
     // material, formulation). Part of the state so that a restarted run takes the uninterrupted
@@ -141,6 +148,19 @@ public:
     double relativeOutOfBalance() const;
     const RigidBodyState& rigidBody(std::size_t index) const { return state_.rigidBodies.at(index); }
     std::span<const double> nodalMasses() const { return mass_; }
+    // The mass a point force on each node moves: the lumped mass, or with selective mass scaling
+    // a lower bound on 1 / (M^-1)_ii (SelectiveMass::pointLoadMass), what a contact sees.
+    std::span<const double> pointLoadMasses() const;
+    // The selectively scaled mass (consistent or reciprocal), or null without it or with the other
+    // method. Built from the constraints and ties at its first use (after the set-up; each of them
+    // resets it).
+    const SelectiveMass* selectiveMass() const;
+    const ReciprocalMass* reciprocalMass() const;
+    bool massIsScaled() const { return !selectiveBeta_.empty(); }
+    // M v with the scaled mass (a product, or for the reciprocal mass a solve); the lumped m v without.
+    void momentumOf(const NodalVectors& velocity, NodalVectors& momentum) const;
+    // Mean conjugate-gradient iterations per step of the consistent mass's solve (0 otherwise).
+    double meanMassSolveIterations() const { return massSolves_ ? double(massSolveIterations_) / double(massSolves_) : 0.0; }
     double addedMass() const { return addedMass_; }   // by mass scaling, kg
     double totalMass() const;
 
@@ -250,6 +270,13 @@ private:
     std::vector<double> referenceVolume_;  // per element, for its current density
     std::vector<double> mass_;             // lumped nodal mass (rigid-body nodes: their share)
     double addedMass_ = 0;
+    std::vector<double> selectiveBeta_;                   // per element, when selectively scaled
+    std::vector<std::array<double, 8>> elementShare_;     // per element, its lumped nodal masses
+    mutable std::optional<SelectiveMass> selectiveMass_;
+    mutable std::optional<ReciprocalMass> reciprocalMass_;
+    std::vector<std::uint8_t> freeComponents() const;     // per node: bits of the components neither prescribed nor tied
+    NodalVectors residualForce_;                          // per-step scratch of the scaled mass
+    std::int64_t massSolveIterations_ = 0, massSolves_ = 0;
 
     std::vector<Constraint> constraints_;
     std::vector<std::unique_ptr<TimeFunction>> displacementLaws_;

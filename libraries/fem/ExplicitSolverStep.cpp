@@ -187,6 +187,26 @@ void ExplicitSolver::step(double dt)
     // differences is exactly conserved for a linear system at any stable step (the product of the
     // half-step velocities is the integrator's own invariant), so a balance error means instability
     // or nonlinearity, not the high-frequency noise a sudden load excites near the limit.
+    // Selective mass scaling: the accelerations M^-1 (fext - fint), by the consistent mass's solve
+    // (the last step's as the first guess) or the reciprocal mass's products, and the momenta
+    // M v_(n-1/2) carried from the last step (computed from the velocities at a start or a restart
+    // that has none); with them every mass-weighted term below is M's, not the lumped diagonal's.
+    const bool sms = massIsScaled();
+    NodalVectors& momentum = state_.momentum;
+    if (sms) {
+        if (residualForce_.size() != nNodes) residualForce_ = NodalVectors(nNodes);
+#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
+        for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i)
+            residualForce_.set(i, bodyOfNode_[i] >= 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(fext[i] - fint[i]));
+        if (state_.acceleration.size() != nNodes) state_.acceleration = NodalVectors(nNodes);
+        if (const SelectiveMass* consistent = selectiveMass()) {
+            massSolveIterations_ += consistent->solve(residualForce_, state_.acceleration, threads);
+            ++massSolves_;
+        } else {
+            reciprocalMass()->accelerations(residualForce_, state_.acceleration, threads);
+        }
+        if (momentum.size() != nNodes) momentumOf(v, momentum);
+    }
     const NodalVectors& fintPrevious = state_.previousInternalForce;
     const NodalVectors& dampingPrevious = state_.previousDampingForce;
     NodalVectors& dampingNow = dampingForce_;
@@ -203,21 +223,29 @@ void ExplicitSolver::step(double dt)
                 reactionSquared += fint[i](c) * fint[i](c);
                 residual(c) = applied(c) = 0.0;
             }
-        const Eigen::Vector3d accel = (fext[i] - fint[i]) / m;
+        const Eigen::Vector3d accel = sms ? state_.acceleration[i] : Eigen::Vector3d((fext[i] - fint[i]) / m);
         const Eigen::Vector3d updated = ((1 - damp) * old + dtAverage * accel) / (1 + damp);
         v.x[i] = updated.x();
         v.y[i] = updated.y();
         v.z[i] = updated.z();
-        // The damping force -alpha m v_n, v_n = (v_(n-1/2) + v_(n+1/2)) / 2, is what the update above
+        // M v at both half steps. With selective scaling, M v_(n+1/2) follows from the update
+        // M ((1 + damp) v_(n+1/2) - (1 - damp) v_(n-1/2)) = dt (fext - fint), node by node (on a
+        // prescribed component it is m times the prescribed velocity, as the lumped one).
+        const Eigen::Vector3d momentumOld = sms ? momentum[i] : Eigen::Vector3d(m * old);
+        const Eigen::Vector3d momentumNew =
+            sms ? Eigen::Vector3d(((1 - damp) * momentumOld + dtAverage * (fext[i] - fint[i])) / (1 + damp)) : Eigen::Vector3d(m * updated);
+        if (sms) momentum.set(i, momentumNew);
+        // The damping force -alpha M v_n, v_n = (v_(n-1/2) + v_(n+1/2)) / 2, is what the update above
         // applied; its work is booked like the external forces' (trapezoidal over [t_(n-1), t_n]).
-        const Eigen::Vector3d dampingForce = -alpha * m * 0.5 * (old + updated);
+        const Eigen::Vector3d dampingForce = sms ? Eigen::Vector3d(-alpha * 0.5 * (momentumOld + momentumNew))
+                                                 : Eigen::Vector3d(-alpha * m * 0.5 * (old + updated));
         const double dampingWork = 0.5 * dtPrevious * (dampingPrevious[i] + dampingForce).dot(old);
         dampingNow.x[i] = dampingForce.x();
         dampingNow.y[i] = dampingForce.y();
         dampingNow.z[i] = dampingForce.z();
         // At the first step v_(-1/2) is the fictitious 2 v_0 - v_(1/2) of the half-step start.
         const Eigen::Vector3d before = first ? (2.0 * old - updated).eval() : old;
-        const Eigen::Vector3d products = 0.5 * m * before.cwiseProduct(updated);
+        const Eigen::Vector3d products = sms ? Eigen::Vector3d(0.5 * before.cwiseProduct(momentumNew)) : Eigen::Vector3d(0.5 * m * before.cwiseProduct(updated));
         double freeKinetic = 0;   // of the components kinetic damping may stop
         for (int c = 0; c < 3; ++c)
             if (!(constrained_[i] & (1u << c))) freeKinetic += products(c);
@@ -226,7 +254,8 @@ void ExplicitSolver::step(double dt)
         const Eigen::Vector3d stiffnessTimesIncrement = fint[i] - fintPrevious[i];
         return std::array<double, 9>{work, -dampingWork, residual.squaredNorm(),
                                      applied.squaredNorm(), products.sum(), freeKinetic,
-                                     increment.dot(stiffnessTimesIncrement), m * increment.squaredNorm(), reactionSquared};
+                                     increment.dot(stiffnessTimesIncrement),
+                                     sms ? dtPrevious * increment.dot(momentumOld) : m * increment.squaredNorm(), reactionSquared};
     });
     for (std::size_t k = 0; k < constraints_.size(); ++k)
         component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
@@ -251,7 +280,9 @@ void ExplicitSolver::step(double dt)
     externalNorm_ = std::sqrt(externalSquared + bodyExternal_);
     reactionNorm_ = std::sqrt(workAndDamping[8]);
     kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
-        return std::array<double, 1>{bodyOfNode_[i] >= 0 ? 0.0 : 0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
+        if (bodyOfNode_[i] >= 0) return std::array<double, 1>{0.0};
+        if (sms) return std::array<double, 1>{0.5 * (v.x[i] * momentum.x[i] + v.y[i] * momentum.y[i] + v.z[i] * momentum.z[i])};
+        return std::array<double, 1>{0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
     })[0];
 
     // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
@@ -270,7 +301,10 @@ void ExplicitSolver::step(double dt)
         for (std::size_t i = 0; i < nNodes; ++i) {
             if (bodyOfNode_[i] >= 0) continue;
             for (int c = 0; c < 3; ++c)
-                if (!(constrained_[i] & (1u << c))) component(v, i, c) = 0.0;
+                if (!(constrained_[i] & (1u << c))) {
+                    component(v, i, c) = 0.0;
+                    if (sms) component(momentum, i, c) = 0.0;
+                }
         }
         for (std::size_t b = 0; b < bodies_.size(); ++b) {
             state_.rigidBodies[b] = bodiesAtStart[b];
@@ -365,6 +399,8 @@ std::uint64_t ExplicitSolver::modelFingerprint() const
         for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
     };
     add(mass_.data(), mass_.size() * sizeof(double));
+    add(selectiveBeta_.data(), selectiveBeta_.size() * sizeof(double));
+    for (const int v : {static_cast<int>(options_.selectiveMassMethod), options_.reciprocalSmoothingPasses}) add(&v, sizeof v);
     add(constrained_.data(), constrained_.size());
     add(bodyOfNode_.data(), bodyOfNode_.size() * sizeof(std::int32_t));
     for (const double v : {moduli_.young, moduli_.poisson, moduli_.shear, moduli_.bulk, options_.hourglass.coefficient}) add(&v, sizeof v);

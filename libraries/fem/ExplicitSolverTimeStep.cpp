@@ -35,7 +35,9 @@ double ExplicitSolver::elementTimeStepEstimate() const
         // A folded cell (no volume left) has no stable step: 0, which the callers report as a
         // collapse (its density would be negative, its wave speed NaN, and the min would skip it).
         const double currentDensity = elementDensity_[e] * referenceVolume_[e] / volume;
-        smallest = std::min(smallest, volume > 0 ? length / std::sqrt(pWave / currentDensity) : 0.0);
+        // Selective mass scaling slows the element's deformation modes by sqrt(1 + beta_e).
+        const double slowing = selectiveBeta_.empty() ? 1.0 : std::sqrt(1.0 + selectiveBeta_[e]);
+        smallest = std::min(smallest, volume > 0 ? slowing * length / std::sqrt(pWave / currentDensity) : 0.0);
     }
     return smallest;
 }
@@ -98,16 +100,28 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
         u.y[i] = std::sin(2.0 + 78.233 * i);
         u.z[i] = std::sin(3.0 + 37.719 * i);
     }
-    auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)); };
+    // With selective mass scaling the iteration runs on M^-1 K with M the scaled mass: for the
+    // consistent mass its norm by a product and its inverse by a solve; for the reciprocal mass
+    // u <- H K u and the quotient (Ku).H(Ku) / u.Ku, the Rayleigh quotient of K^1/2 H K^1/2. The
+    // nodes tied to a rigid body are then held still, as the body they move with is (an end board
+    // is a thousand times the mass of its nodes' shares): taken as free nodes of their own lumped
+    // mass and no added mass, they made a mode of their own at 1.4 times the unscaled step where
+    // the scaled elements allowed 5 times.
+    const SelectiveMass* consistent = selectiveMass();
+    const ReciprocalMass* reciprocal = reciprocalMass();
+    const bool scaled = consistent || reciprocal;
+    auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)) && !(scaled && bodyOfNode_[i] >= 0); };
+    NodalVectors mu(n), ku(n);
     double lambda = 0;
     for (int it = 0; it < iterations; ++it) {
-        // Normalise in the mass norm.
-        double norm = 0;
+        // Normalise in the mass norm (the lumped one for the reciprocal mass: its quotient needs none).
         for (std::size_t i = 0; i < n; ++i)
-            for (int c = 0; c < 3; ++c) {
+            for (int c = 0; c < 3; ++c)
                 if (!freeMask(i, c)) component(u, i, c) = 0;
-                norm += mass_[i] * component(u, i, c) * component(u, i, c);
-            }
+        double norm = 0;
+        if (consistent) consistent->multiply(u, mu, threadCount());
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) norm += (consistent ? component(mu, i, c) : mass_[i] * component(u, i, c)) * component(u, i, c);
         norm = std::sqrt(norm);
         const double h = 1e-7 * lengthScale;
         for (std::size_t i = 0; i < n; ++i)
@@ -121,13 +135,23 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
         rotations = state_.elementRotation;
         computeInternalForces(xm, zeroVelocity, rotations, fm, nullptr);
         // K u = (f(x + h u) - f(x - h u)) / 2h; Rayleigh quotient u.Ku (u is M-normalised).
-        lambda = 0;
+        double uKu = 0;
         for (std::size_t i = 0; i < n; ++i)
             for (int c = 0; c < 3; ++c) {
-                const double ku = (component(fp, i, c) - component(fm, i, c)) / (2 * h);
-                lambda += component(u, i, c) * ku;
-                component(u, i, c) = ku / mass_[i];
+                const double k = (component(fp, i, c) - component(fm, i, c)) / (2 * h);
+                uKu += component(u, i, c) * k;
+                component(ku, i, c) = freeMask(i, c) ? k : 0.0;
+                component(u, i, c) = k / mass_[i];
             }
+        lambda = uKu;
+        // The first guess K u / m_lumped; a loose tolerance: the iteration only needs the direction.
+        if (consistent) consistent->solve(ku, u, threadCount(), 1e-6);
+        if (reciprocal) {
+            reciprocal->accelerations(ku, u, threadCount());
+            double kHk = 0;
+            for (std::size_t i = 0; i < n; ++i) kHk += ku[i].dot(u[i]);
+            lambda = kHk / uKu;
+        }
     }
     return 2.0 / std::sqrt(lambda);
 }

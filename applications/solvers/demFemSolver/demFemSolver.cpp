@@ -208,6 +208,14 @@ int main(int argc, char* argv[])
                     "particle stiffness x%g, membrane damping %g 1/s, particle damping %g 1/s\n",
                     settings.actuation.actuationTime, q.membraneMassScaling, solver.fem().addedMass(), q.particleDensityScaling,
                     q.particleStiffnessScaling, q.membraneDamping, q.particleDamping);
+        if (const fem::SelectiveMass* consistent = solver.fem().selectiveMass())
+            std::printf("Selective mass scaling, consistent: the membrane's stable step x%g of its smallest element's, its elements' "
+                        "deformation modes up to %.3g times their mass, their translation unchanged (quasiStatic/selectiveMassScaling)\n",
+                        q.selectiveMassScaling, 1.0 + consistent->largestBeta());
+        if (const fem::ReciprocalMass* reciprocal = solver.fem().reciprocalMass())
+            std::printf("Selective mass scaling, reciprocal: the membrane's stable step x%g of its smallest element's, the roughest modes' "
+                        "inverse mass / %.3g, smooth ones and translation unchanged, %d smoothing passes per step (quasiStatic/selectiveMassScaling)\n",
+                        q.selectiveMassScaling, 1.0 + reciprocal->beta(), reciprocal->smoothingPasses());
         const double endTime = settings.control.endTime;
         const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps
         std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n", endTime, totalCycles,
@@ -340,6 +348,8 @@ int main(int argc, char* argv[])
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::printf("\nEnd: t = %g s after %lld FEM and %lld DEM steps in %s wall time\n", solver.time(), static_cast<long long>(solver.cycles()),
                     static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());
+        if (solver.fem().selectiveMass())
+            std::printf("Selective mass scaling: %.1f conjugate-gradient iterations of the mass solve per FEM step\n", solver.fem().meanMassSolveIterations());
         std::printf("Largest overlaps (at the health checks, every 200 cycles): %.3g of a radius, into the membrane %.3g mm\n", deepest.overlap,
                     1e3 * deepest.wall);
         // The residuals that ended the hold, or those over the last 1000 to 2000 cycles.

@@ -1,0 +1,201 @@
+#include "fem/ReciprocalMass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "fem/ParallelReduce.hpp"
+
+namespace softgrain::fem {
+
+ReciprocalMass::ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std::array<double, 8>> elementShares, double beta,
+                               int smoothingPasses, std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents)
+    : hexes_(hexes.begin(), hexes.end()), share_(std::move(elementShares)), lumped_(lumpedMass.begin(), lumpedMass.end()),
+      free_(std::move(freeComponents)), adjacency_(hexes, lumpedMass.size()), beta_(beta), passes_(smoothingPasses)
+{
+    const std::size_t nElements = hexes_.size(), nNodes = lumped_.size();
+    if (share_.size() != nElements || free_.size() != nNodes)
+        throw std::invalid_argument("ReciprocalMass: element shares and free components must match the mesh");
+    if (!(beta_ >= 0) || passes_ < 1) throw std::invalid_argument("ReciprocalMass: beta must be >= 0 and the smoothing passes >= 1");
+    freeMassInverse_.resize(nElements);
+    for (std::size_t e = 0; e < nElements; ++e)
+        for (int c = 0; c < 3; ++c) {
+            double freeMass = 0;
+            for (int a = 0; a < 8; ++a)
+                if ((free_[hexes_[e][a]] >> c) & 1u) freeMass += share_[e][a];
+            freeMassInverse_[e][c] = freeMass > 0 ? 1.0 / freeMass : 0.0;
+        }
+}
+
+double ReciprocalMass::pointLoadInverseMass(std::size_t node, int c) const
+{
+    // Sparse products with S = D^-1/2 C D^-1/2 on the component's free nodes, from e_i outwards.
+    std::vector<std::pair<std::int32_t, double>> vector{{static_cast<std::int32_t>(node), 1.0}}, next;
+    const auto applyS = [&](const std::vector<std::pair<std::int32_t, double>>& in, std::vector<std::pair<std::int32_t, double>>& out) {
+        out.clear();
+        std::vector<std::int32_t> elements;
+        for (const auto& [j, value] : in)
+            for (auto k = adjacency_.start[j]; k < adjacency_.start[j + 1]; ++k) elements.push_back(adjacency_.element[k]);
+        std::sort(elements.begin(), elements.end());
+        elements.erase(std::unique(elements.begin(), elements.end()), elements.end());
+        for (const auto e : elements) {
+            double mean = 0;   // sum_a d_a x_a / sqrt(m_a), over the element's free nodes
+            for (int a = 0; a < 8; ++a) {
+                const auto n = hexes_[e][a];
+                if (!((free_[n] >> c) & 1u)) continue;
+                const auto at = std::lower_bound(in.begin(), in.end(), std::make_pair(n, -1e300));
+                if (at != in.end() && at->first == n) mean += share_[e][a] * at->second / std::sqrt(lumped_[n]);
+            }
+            if (mean == 0) continue;
+            mean *= freeMassInverse_[e][c];
+            for (int a = 0; a < 8; ++a) {
+                const auto n = hexes_[e][a];
+                if ((free_[n] >> c) & 1u) out.emplace_back(n, share_[e][a] * mean / std::sqrt(lumped_[n]));
+            }
+        }
+        std::sort(out.begin(), out.end());
+        std::size_t kept = 0;   // sum the entries of each node
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            if (kept > 0 && out[kept - 1].first == out[k].first) out[kept - 1].second += out[k].second;
+            else out[kept++] = out[k];
+        }
+        out.resize(kept);
+    };
+    const auto squaredNorm = [](const std::vector<std::pair<std::int32_t, double>>& v) {
+        double sum = 0;
+        for (const auto& entry : v) sum += entry.second * entry.second;
+        return sum;
+    };
+    applyS(vector, next);   // S e_i
+    double smooth = 0;
+    if (passes_ == 1) {
+        const auto at = std::lower_bound(next.begin(), next.end(), std::make_pair(static_cast<std::int32_t>(node), -1e300));
+        smooth = (at != next.end() && at->first == static_cast<std::int32_t>(node)) ? at->second : 0.0;
+    } else if (passes_ <= 3) {
+        smooth = squaredNorm(next);   // (S^2)_ii, equal for p = 2, a bound for p = 3
+    } else {
+        applyS(next, vector);         // S^2 e_i
+        smooth = squaredNorm(vector); // (S^4)_ii
+    }
+    return (1.0 / (1.0 + beta_) + beta_ / (1.0 + beta_) * smooth) / lumped_[node];
+}
+
+std::span<const double> ReciprocalMass::pointLoadMasses() const
+{
+    if (pointLoadMass_.empty()) {
+        pointLoadMass_.assign(lumped_.size(), 0.0);
+        for (std::size_t i = 0; i < lumped_.size(); ++i) {
+            double largest = 0;
+            for (int c = 0; c < 3; ++c)
+                if ((free_[i] >> c) & 1u) largest = std::max(largest, pointLoadInverseMass(i, c));
+            pointLoadMass_[i] = largest > 0 ? 1.0 / largest : lumped_[i];
+        }
+    }
+    return pointLoadMass_;
+}
+
+void ReciprocalMass::smooth(const NodalVectors& in, NodalVectors& out, int threads) const
+{
+    const std::size_t nElements = hexes_.size(), nNodes = lumped_.size();
+    if (mean_.size() != nElements) mean_ = NodalVectors(nElements);
+    // Each element's mean over its free mass, then each node's mass-weighted mean of those.
+#pragma omp parallel for schedule(static) num_threads(threads) if (nElements >= 4096)
+    for (std::int64_t e = 0; e < std::int64_t(nElements); ++e) {
+        double sx = 0, sy = 0, sz = 0;
+        for (int a = 0; a < 8; ++a) {
+            const auto n = hexes_[e][a];
+            const double d = share_[e][a];
+            const std::uint8_t f = free_[n];
+            sx += (f & 1u) ? d * in.x[n] : 0.0;
+            sy += (f & 2u) ? d * in.y[n] : 0.0;
+            sz += (f & 4u) ? d * in.z[n] : 0.0;
+        }
+        mean_.x[e] = sx * freeMassInverse_[e][0];
+        mean_.y[e] = sy * freeMassInverse_[e][1];
+        mean_.z[e] = sz * freeMassInverse_[e][2];
+    }
+#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8192)
+    for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
+        const Eigen::Vector3d g = adjacency_.gather(i, share_, mean_);
+        const double w = 1.0 / lumped_[i];
+        const std::uint8_t f = free_[i];
+        out.x[i] = (f & 1u) ? w * g.x() : in.x[i];
+        out.y[i] = (f & 2u) ? w * g.y() : in.y[i];
+        out.z[i] = (f & 4u) ? w * g.z() : in.z[i];
+    }
+}
+
+void ReciprocalMass::accelerations(const NodalVectors& force, NodalVectors& acceleration, int threads) const
+{
+    const std::size_t n = lumped_.size();
+    for (auto* v : {&scratchA_, &scratchB_})
+        if (v->size() != n) *v = NodalVectors(n);
+    if (acceleration.size() != n) acceleration = NodalVectors(n);
+    NodalVectors& lumped = scratchA_;   // D^-1 f
+#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 8192)
+    for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+        const double w = 1.0 / lumped_[i];
+        lumped.x[i] = w * force.x[i];
+        lumped.y[i] = w * force.y[i];
+        lumped.z[i] = w * force.z[i];
+    }
+    // T^p D^-1 f, ping-ponging between the output and a scratch vector.
+    const NodalVectors* from = &lumped;
+    for (int pass = 0; pass < passes_; ++pass) {
+        NodalVectors& to = (passes_ - pass) % 2 == 1 ? acceleration : scratchB_;
+        smooth(*from, to, threads);
+        from = &to;
+    }
+    const double rough = 1.0 / (1.0 + beta_), smoothWeight = beta_ / (1.0 + beta_);
+#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 8192)
+    for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+        const std::uint8_t f = free_[i];
+        acceleration.x[i] = (f & 1u) ? rough * lumped.x[i] + smoothWeight * acceleration.x[i] : lumped.x[i];
+        acceleration.y[i] = (f & 2u) ? rough * lumped.y[i] + smoothWeight * acceleration.y[i] : lumped.y[i];
+        acceleration.z[i] = (f & 4u) ? rough * lumped.z[i] + smoothWeight * acceleration.z[i] : lumped.z[i];
+    }
+}
+
+void ReciprocalMass::momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads) const
+{
+    // Conjugate gradients on H p = v, preconditioned by D (H D lies within [1 / (1 + beta), 1]).
+    const std::size_t n = lumped_.size();
+    if (momentum.size() != n) momentum = NodalVectors(n);
+    NodalVectors r(n), z(n), q(n), direction(n);
+    const double bb = deterministicSum<1>(n, threads, [&](std::size_t i) {
+        // First guess: the lumped momenta; its residual v - H D v.
+        momentum.set(i, lumped_[i] * velocity[i]);
+        return std::array<double, 1>{lumped_[i] * velocity[i].squaredNorm()};
+    })[0];
+    if (!(bb > 0)) return;
+    accelerations(momentum, q, threads);
+    double rz = deterministicSum<1>(n, threads, [&](std::size_t i) {
+        r.set(i, velocity[i] - q[i]);
+        z.set(i, lumped_[i] * r[i]);
+        direction.set(i, z[i]);
+        return std::array<double, 1>{r[i].dot(z[i])};
+    })[0];
+    const double target = 1e-24 * bb;
+    for (int it = 0; it < 2000 && rz > target; ++it) {
+        accelerations(direction, q, threads);
+        const double pq = deterministicSum<1>(n, threads, [&](std::size_t i) { return std::array<double, 1>{direction[i].dot(q[i])}; })[0];
+        const double step = rz / pq;
+        const double rzNew = deterministicSum<1>(n, threads, [&](std::size_t i) {
+            momentum.add(i, step * direction[i]);
+            r.add(i, -step * q[i]);
+            z.set(i, lumped_[i] * r[i]);
+            return std::array<double, 1>{r[i].dot(z[i])};
+        })[0];
+        const double ratio = rzNew / rz;
+        rz = rzNew;
+        for (std::size_t i = 0; i < n; ++i) direction.set(i, z[i] + ratio * direction[i]);
+    }
+    if (rz > target) {
+        std::ostringstream msg;
+        msg << "reciprocal mass: the momenta of the velocities did not converge (relative residual " << std::sqrt(rz / bb) << ")";
+        throw std::runtime_error(msg.str());
+    }
+}
+
+} // namespace softgrain::fem

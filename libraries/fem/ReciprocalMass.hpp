@@ -1,0 +1,68 @@
+#pragma once
+// A reciprocal mass matrix for selective mass scaling: the inverse mass H written down directly,
+// so that a step needs no solve (the idea of Tkachuk & Bischoff's reciprocal mass matrices,
+// IJNME 101, 2015; the construction here is this project's, docs/model.md "Selective mass scaling"):
+//
+//     H = D^-1 / (1 + beta)  +  beta / (1 + beta)  T^p D^-1,       T = D^-1 C,
+//     C = sum_e d_e d_e^T / m_e,
+//
+// D the lumped masses, d_e an element's lumped nodal masses and m_e their sum. T maps nodal
+// accelerations to the mass-weighted mean of the means of the elements around each node: it keeps
+// a uniform field (T 1 = 1) and damps a rough one. So H moves a rigid translation with the lumped
+// masses exactly (H D 1 = 1: the total momentum is the lumped one), keeps the smooth modes of the
+// finger's bending (their inverse mass 1 - O(p h^2 / lambda^2)), and gives the roughest element
+// modes, which set the stable step, 1 / (1 + beta) of their inverse mass. H is symmetric and at
+// least D^-1 / (1 + beta) (C D^-1 is similar to a matrix with eigenvalues in [0, 1]). A step costs
+// p products with T (element means, then a gather per node), where a consistent selectively scaled
+// mass (SelectiveMass.hpp) costs a conjugate-gradient solve of 30 to 50 such products.
+//
+// As there, only free components take part: prescribed components and nodes tied to a rigid body
+// keep their lumped inverse mass and are left out of the element means (the means are over an
+// element's free mass, so that T 1 = 1 on the free nodes).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fem/NodalVectors.hpp"
+#include "fem/NodeElementAdjacency.hpp"
+#include "mesh/HexMesh.hpp"
+
+namespace softgrain::fem {
+
+class ReciprocalMass {
+public:
+    ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std::array<double, 8>> elementShares, double beta, int smoothingPasses,
+                   std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents);
+
+    // a = H f.
+    void accelerations(const NodalVectors& force, NodalVectors& acceleration, int threads) const;
+    // p = H^-1 v, the momenta of velocities v (conjugate gradients on H; for a start or a restart
+    // with velocities but no momenta, and for the equilibrium measure's M dx, not per step).
+    void momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads) const;
+    // A lower bound on the mass a point force on the node moves, 1 / H_ii: what a contact pressing
+    // on the node sees. S = D^-1/2 C D^-1/2 has eigenvalues in [0, 1], so (S^p)_ii falls with p:
+    // exact for p = 1 and 2 (S_ii, |S e_i|^2), by (S^2)_ii for p = 3 and by (S^4)_ii = |S^2 e_i|^2
+    // for p >= 4, the largest over the node's free components. Computed at the first call (a walk
+    // over the two rings of elements around each node).
+    std::span<const double> pointLoadMasses() const;
+    double beta() const { return beta_; }
+    int smoothingPasses() const { return passes_; }
+
+private:
+    void smooth(const NodalVectors& in, NodalVectors& out, int threads) const;   // out = T in (free components)
+
+    std::vector<mesh::Hex> hexes_;
+    std::vector<std::array<double, 8>> share_;
+    std::vector<std::array<double, 3>> freeMassInverse_;   // per element and component: 1 / its free mass (0: none)
+    double pointLoadInverseMass(std::size_t node, int component) const;   // the bound on H_ii
+    std::vector<double> lumped_;
+    mutable std::vector<double> pointLoadMass_;
+    std::vector<std::uint8_t> free_;
+    NodeElementAdjacency adjacency_;
+    double beta_;
+    int passes_;
+    mutable NodalVectors mean_, scratchA_, scratchB_;
+};
+
+} // namespace softgrain::fem

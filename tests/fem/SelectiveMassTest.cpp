@@ -1,0 +1,258 @@
+// Selective mass scaling: the consistent mass (fem/SelectiveMass.hpp; Olovsson, Simonsson &
+// Unosson 2005) and the reciprocal mass (fem/ReciprocalMass.hpp).
+// References, each computed apart from the code under test:
+// - the element's added mass matrix by definition: zero on a rigid translation (the momentum of
+//   a translating mesh is its lumped one), (1 + beta) D_e on a motion relative to the centre of mass;
+// - the reciprocal mass by its properties: symmetric, a mass-proportional force gives a uniform
+//   acceleration (translation kept), its momenta invert it;
+// - the exact inverse diagonal of M (a tight solve of M a = e_i, or H e_i) against the point-load bound;
+// - the central-difference limit: the critical step scales with sqrt(1 + beta) when every element
+//   is scaled alike, and a step 20 % above the estimate is stopped as unstable;
+// - the cantilever's first bending period with and without scaling (and Euler-Bernoulli's,
+//   1.875^2 sqrt(EI / (rho A L^4)), for scale): the low mode the method must not move.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "TestSupport.hpp"
+
+namespace softgrain::fem {
+namespace {
+
+const Material kRubber = NeoHookean::fromYoungAndPoisson(1e6, 0.45);
+
+using Method = SolverOptions::SelectiveMassMethod;
+
+double dot(const NodalVectors& a, const NodalVectors& b)
+{
+    double s = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) s += a.x[i] * b.x[i] + a.y[i] * b.y[i] + a.z[i] * b.z[i];
+    return s;
+}
+
+NodalVectors wavy(std::size_t n, double phase)
+{
+    NodalVectors v(n);
+    for (std::size_t i = 0; i < n; ++i) v.set(i, Eigen::Vector3d(std::sin(phase + 3.1 * i), std::cos(phase + 2.0 * i), std::sin(phase + 0.7 * i)));
+    return v;
+}
+
+TEST(SelectiveMass, KeepsTranslationAndScalesTheElementsDeformation)
+{
+    const mesh::HexMesh one = mesh::boxMesh({0, 0, 0}, {0.01, 0.02, 0.005}, {1, 1, 1});
+    SolverOptions options;
+    options.selectiveMassMethod = Method::consistent;
+    options.selectiveMassScaling = 3;   // one element: beta = 3^2 - 1 = 8
+    const ExplicitSolver solver(one, kRubber, options);
+    const SelectiveMass& m = *solver.selectiveMass();
+    EXPECT_DOUBLE_EQ(m.largestBeta(), 8.0);
+    const auto lumped = solver.nodalMasses();
+    NodalVectors translation(8), shear(8), product;
+    for (int a = 0; a < 8; ++a) {
+        translation.set(a, Eigen::Vector3d(0.3, -1.0, 2.0));
+        shear.set(a, Eigen::Vector3d(one.nodes.y[a] - 0.01, 0.0, 0.0));   // mean zero: the box is symmetric
+    }
+    m.multiply(translation, product, 1);
+    for (int a = 0; a < 8; ++a) EXPECT_NEAR((product[a] - lumped[a] * translation[a]).norm(), 0.0, 1e-15 * lumped[a]);
+    m.multiply(shear, product, 1);
+    for (int a = 0; a < 8; ++a) EXPECT_NEAR(product.x[a], 9.0 * lumped[a] * shear.x[a], 1e-14 * lumped[a] * 0.01);
+}
+
+TEST(SelectiveMass, SolveInvertsTheProductAndPointLoadMassBoundsTheExactOne)
+{
+    const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.03, 0.03, 0.002}, {15, 15, 2});   // 2 x 2 x 1 mm cells
+    SolverOptions options;
+    options.selectiveMassMethod = Method::consistent;
+    options.selectiveMassScaling = 5;
+    ExplicitSolver solver(plate, kRubber, options);
+    solver.fixNodes(plate.nodesOf("xmin"));
+    const SelectiveMass& m = *solver.selectiveMass();
+    const std::size_t n = plate.nodes.size();
+    NodalVectors rhs = wavy(n, 1.0), a(n), back;
+    const int iterations = m.solve(rhs, a, 1, 1e-12);
+    m.multiply(a, back, 1);
+    double error = 0, scale = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        error += (back[i] - rhs[i]).squaredNorm();
+        scale += rhs[i].squaredNorm();
+    }
+    std::cout << "solve: " << iterations << " iterations, relative residual " << std::sqrt(error / scale) << "\n";
+    EXPECT_LT(std::sqrt(error / scale), 1e-10);
+
+    // A node in the middle of the plate's top face: the exact 1 / (M^-1)_ii against the bound.
+    const std::size_t node = 7 + 16 * (7 + 16 * 2);
+    NodalVectors unit(n), column(n);
+    unit.x[node] = 1.0;
+    m.solve(unit, column, 1, 1e-13);
+    const double exact = 1.0 / column.x[node], bound = m.pointLoadMass(node), lumped = solver.nodalMasses()[node];
+    const double diagonal = m.diagonal()[3 * node];
+    std::cout << "point-load mass: lumped " << lumped << " bound " << bound << " exact " << exact << " diagonal " << diagonal
+              << " (bound / exact " << bound / exact << ")\n";
+    EXPECT_GT(bound, 4.0 * lumped);
+    EXPECT_LE(bound, exact * (1 + 1e-9));
+    EXPECT_LE(exact, diagonal);
+    EXPECT_GT(bound, 0.5 * exact);   // measured 0.6: a bound, not a loose guess
+}
+
+TEST(ReciprocalMass, SymmetricKeepsTranslationAndInvertsItsMomenta)
+{
+    const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.03, 0.02, 0.002}, {15, 10, 2});
+    SolverOptions options;
+    options.selectiveMassScaling = 5;
+    ExplicitSolver solver(plate, kRubber, options);
+    solver.fixNodes(plate.nodesOf("xmin"));
+    const ReciprocalMass& h = *solver.reciprocalMass();
+    EXPECT_EQ(solver.selectiveMass(), nullptr);
+    const std::size_t n = plate.nodes.size();
+    const auto lumped = solver.nodalMasses();
+    const auto clamped = plate.nodesOf("xmin");
+    // x.H y = y.H x.
+    const NodalVectors x = wavy(n, 0.3), y = wavy(n, 1.7);
+    NodalVectors hx, hy;
+    h.accelerations(x, hx, 1);
+    h.accelerations(y, hy, 1);
+    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y)));
+    // A force in proportion to the lumped masses accelerates every free node alike, g.
+    const Eigen::Vector3d g(0.2, -9.81, 3.0);
+    NodalVectors weight(n), acceleration;
+    for (std::size_t i = 0; i < n; ++i) weight.set(i, lumped[i] * g);
+    h.accelerations(weight, acceleration, 1);
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (std::find(clamped.begin(), clamped.end(), std::int32_t(i)) == clamped.end()) worst = std::max(worst, (acceleration[i] - g).norm());
+    std::cout << "uniform acceleration: largest deviation " << worst / g.norm() << " of g\n";
+    EXPECT_LT(worst, 1e-13 * g.norm());
+    // The momenta of velocities v give back v.
+    NodalVectors momentum, back;
+    h.momentum(x, momentum, 1);
+    h.accelerations(momentum, back, 1);
+    double error = 0;
+    for (std::size_t i = 0; i < n; ++i) error = std::max(error, (back[i] - x[i]).norm());
+    EXPECT_LT(error, 1e-9);
+}
+
+TEST(ReciprocalMass, PointLoadMassBoundsTheExactOne)
+{
+    const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.03, 0.03, 0.002}, {15, 15, 2});
+    for (int passes : {4, 8}) {
+        SolverOptions options;
+        options.selectiveMassScaling = 5;
+        options.reciprocalSmoothingPasses = passes;
+        ExplicitSolver solver(plate, kRubber, options);
+        const ReciprocalMass& h = *solver.reciprocalMass();
+        const std::size_t n = plate.nodes.size(), node = 7 + 16 * (7 + 16 * 2);   // the middle of the top face
+        NodalVectors unit(n), column;
+        unit.y[node] = 1.0;
+        h.accelerations(unit, column, 1);
+        const double exact = 1.0 / column.y[node], bound = h.pointLoadMasses()[node], lumped = solver.nodalMasses()[node];
+        std::cout << passes << " passes: point-load mass " << bound << " (exact " << exact << ", lumped " << lumped << ")\n";
+        EXPECT_LE(bound, exact * (1 + 1e-12));
+        EXPECT_GT(bound, 5.0 * lumped);
+        if (passes == 4) EXPECT_NEAR(bound, exact, 1e-12 * exact);   // (S^4)_ii is the p = 4 value itself
+    }
+}
+
+SolverOptions scaledOptions(double factor, Method method)
+{
+    SolverOptions options;
+    options.selectiveMassScaling = factor;
+    options.selectiveMassMethod = method;
+    return options;
+}
+
+ExplicitSolver suddenlyLoadedBeam(double factor, Method method)
+{
+    static const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, {8, 3, 2});
+    ExplicitSolver solver(beam, NeoHookean::fromYoungAndPoisson(1e6, 0.48), scaledOptions(factor, method));
+    solver.fixNodes(beam.nodesOf("xmin"));
+    // Excites every mode; 0.6 kPa bends the beam by about a fifth of its length (a larger load
+    // swings it through its rest shape, where the energy scale of the relative error nears 0).
+    solver.addSurfaceTraction("xmax", {0, -600, 300});
+    return solver;
+}
+
+// Per method, measured (the references of the tolerances): the step gain on the coarse beam
+// (consistent 3.12, reciprocal 2.60 for 4 x the smallest element's step asked: the assembled
+// mesh gains less than the element), the worst balance error at 0.9 of it (0.0068, 0.0013) and
+// the first bending period's change (0.0103, 0.0066).
+struct MethodCase {
+    Method method;
+    const char* name;
+    double gainLow, gainHigh;   // bracket of the measured step gain
+    double balance;             // tolerance on the worst relative balance error
+    double periodChange;        // tolerance on |T_scaled / T_lumped - 1|
+};
+
+class ScaledMass : public ::testing::TestWithParam<MethodCase> {};
+
+TEST_P(ScaledMass, RaisesTheCriticalStepAndStaysStableBelowIt)
+{
+    const MethodCase c = GetParam();
+    const double plain = suddenlyLoadedBeam(1, c.method).criticalTimeStep();
+    ExplicitSolver scaled = suddenlyLoadedBeam(4, c.method);
+    const double raised = scaled.criticalTimeStep();
+    std::cout << c.name << ": critical step lumped " << plain << " s, scaled x4 " << raised << " s (gain " << raised / plain << ")\n";
+    // Never more than sqrt(1 + beta) = 4 (the mass of no mode grows more), and the measured gain.
+    EXPECT_LE(raised / plain, 4.0 * 1.01);
+    EXPECT_GE(raised / plain, c.gainLow);
+    EXPECT_LE(raised / plain, c.gainHigh);
+    double worst = 0;
+    const double dt = 0.9 * raised;
+    for (int step = 0; step < 8000; ++step) {
+        ASSERT_NO_THROW(scaled.step(dt)) << "at step " << step;
+        worst = std::max(worst, scaled.energy().relativeBalanceError());
+    }
+    std::cout << "  at 0.9 of the scaled limit: worst balance error " << worst << "\n";
+    EXPECT_LT(worst, c.balance);
+    ExplicitSolver tooLarge = suddenlyLoadedBeam(4, c.method);
+    EXPECT_THROW(
+        {
+            const double big = 1.2 * tooLarge.criticalTimeStep();
+            for (int step = 0; step < 5000; ++step) tooLarge.step(big);
+        },
+        InstabilityError);
+}
+
+// Tip deflection of a free cantilever after a half-sine tip pulse: the mean period of its
+// upward zero crossings over three periods.
+double firstBendingPeriod(double factor, Method method)
+{
+    static const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.2, 0.01, 0.01}, {40, 2, 2});
+    ExplicitSolver solver(beam, StVenantKirchhoff::fromYoungAndPoisson(1e6, 0.3), scaledOptions(factor, method));
+    solver.fixNodes(beam.nodesOf("xmin"));
+    const double pulse = 0.3;   // s, about 0.4 of the period: little of the higher modes
+    solver.addSurfaceTraction("xmax", {0, -20.0, 0}, [pulse](double t) { return t < pulse ? std::sin(M_PI * t / pulse) : 0.0; });
+    const auto tip = beam.nodesOf("xmax");
+    const double dt = solver.stableTimeStep();
+    std::vector<double> crossings;
+    double previous = 0;
+    while (crossings.size() < 4 && solver.time() < 5.0) {
+        solver.step(dt);
+        const double y = testing::meanDisplacement(solver, tip).y();
+        if (solver.time() > pulse && previous < 0 && y >= 0) crossings.push_back(solver.time() - dt * y / (y - previous));
+        previous = y;
+    }
+    EXPECT_EQ(crossings.size(), 4u);
+    return (crossings.back() - crossings.front()) / 3.0;
+}
+
+TEST_P(ScaledMass, KeepsTheFirstBendingPeriod)
+{
+    const MethodCase c = GetParam();
+    const double lumped = firstBendingPeriod(1, c.method), scaled = firstBendingPeriod(4, c.method);
+    const double bendingStiffness = 1e6 * 0.01 * std::pow(0.01, 3) / 12, massPerLength = 1000 * 0.01 * 0.01;
+    const double eulerBernoulli = 2 * M_PI / (1.8751 * 1.8751 * std::sqrt(bendingStiffness / (massPerLength * std::pow(0.2, 4))));
+    std::cout << c.name << ": first bending period lumped " << lumped << " s, scaled x4 " << scaled << " s (" << scaled / lumped - 1
+              << "), Euler-Bernoulli " << eulerBernoulli << " s\n";
+    EXPECT_NEAR(scaled / lumped, 1.0, c.periodChange);
+    EXPECT_NEAR(lumped / eulerBernoulli, 1.0, 0.005);   // measured 0.0016
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, ScaledMass,
+                         ::testing::Values(MethodCase{Method::consistent, "consistent", 3.0, 3.3, 0.015, 0.015},
+                                           MethodCase{Method::reciprocal, "reciprocal", 2.4, 2.8, 0.004, 0.01}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+} // namespace
+} // namespace softgrain::fem

@@ -259,6 +259,9 @@ bool CoupledSolver::updateTimeSteps()
     if (steps_.fem <= stable) return false;
     // A margin, so that the step is not cut again at every check while the mesh keeps shrinking.
     steps_.fem = 0.9 * stable;
+    // With subCycles auto the DEM keeps its own step: fewer sub-steps in the shorter FEM step.
+    if (settings_.control.timeStep.autoSubCycles)
+        steps_.subCycles = std::max(1, static_cast<int>(std::ceil(steps_.fem / (settings_.control.timeStep.demSafetyFactor * steps_.rayleigh) - 1e-9)));
     steps_.dem = steps_.fem / steps_.subCycles;
     return true;
 }
@@ -289,6 +292,7 @@ void CoupledSolver::advanceCycle(double femStep)
         membraneWall_->accumulate(wall);
         dem_->step(); // with the quasi-static drag on the particles (setVelocityDrag)
     }
+    demStepsTaken_ += steps_.subCycles;
     // 3. Their mean reaction loads the membrane.
     membraneWall_->applyTo(*fem_);
     // 4. One FEM step.

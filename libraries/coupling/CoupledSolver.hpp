@@ -86,6 +86,8 @@ public:
 
     double time() const { return fem_->time(); }
     std::int64_t cycles() const { return fem_->stepCount(); }
+    // DEM steps since the start of this solver (with subCycles auto their count per cycle changes).
+    std::int64_t demStepsTaken() const { return demStepsTaken_; }
     const TimeSteps& timeSteps() const { return steps_; }
     Diagnostics diagnostics() const;
     // Marks a window end for the force residuals of diagnostics(), which average from the mark
@@ -148,6 +150,7 @@ private:
     std::vector<std::string> chamberGroups_;
     double membraneVolume_ = 0;   // reference volume, for the hourglass check's energy floor
     bool stepLimitedByContact_ = false;
+    std::int64_t demStepsTaken_ = 0;
 };
 
 } // namespace softgrain::coupling

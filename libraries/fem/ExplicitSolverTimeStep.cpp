@@ -100,17 +100,18 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
         u.y[i] = std::sin(2.0 + 78.233 * i);
         u.z[i] = std::sin(3.0 + 37.719 * i);
     }
-    // With selective mass scaling the iteration runs on M^-1 K with M the scaled mass: for the
-    // consistent mass its norm by a product and its inverse by a solve; for the reciprocal mass
-    // u <- H K u and the quotient (Ku).H(Ku) / u.Ku, the Rayleigh quotient of K^1/2 H K^1/2. The
-    // nodes tied to a rigid body are then held still, as the body they move with is (an end board
-    // is a thousand times the mass of its nodes' shares): taken as free nodes of their own lumped
-    // mass and no added mass, they made a mode of their own at 1.4 times the unscaled step where
-    // the scaled elements allowed 5 times.
+    // With selective mass scaling the iteration runs on M^-1 K with M the scaled mass, u <- M^-1 K u
+    // (the consistent mass's solve, the reciprocal mass's H), and the quotient (Ku).M^-1(Ku) / u.Ku,
+    // the Rayleigh quotient of K^1/2 M^-1 K^1/2. The nodes tied to a rigid body then move with it:
+    // their share of K u accelerates the body (its mass and inertia) and they take its rigid
+    // motion. (Taken as free nodes of their own lumped mass and no added mass, they made a mode of
+    // their own at 1.4 times the unscaled step where the scaled elements allowed 5 times; held
+    // still, as if the body were infinitely heavy, the limit came out too long on the 48 mm
+    // finger, whose board is light: unstable at 0.9 of it.)
     const SelectiveMass* consistent = selectiveMass();
     const ReciprocalMass* reciprocal = reciprocalMass();
     const bool scaled = consistent || reciprocal;
-    auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)) && !(scaled && bodyOfNode_[i] >= 0); };
+    auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)); };
     NodalVectors mu(n), ku(n);
     double lambda = 0;
     for (int it = 0; it < iterations; ++it) {
@@ -144,13 +145,25 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
                 component(u, i, c) = k / mass_[i];
             }
         lambda = uKu;
-        // The first guess K u / m_lumped; a loose tolerance: the iteration only needs the direction.
-        if (consistent) consistent->solve(ku, u, threadCount(), 1e-6);
-        if (reciprocal) {
-            reciprocal->accelerations(ku, u, threadCount());
-            double kHk = 0;
-            for (std::size_t i = 0; i < n; ++i) kHk += ku[i].dot(u[i]);
-            lambda = kHk / uKu;
+        if (scaled) {
+            // The first guess K u / m_lumped; a loose tolerance: the iteration only needs the direction.
+            if (consistent) consistent->solve(ku, u, threadCount(), 1e-6);
+            if (reciprocal) reciprocal->accelerations(ku, u, threadCount());
+            for (std::size_t b = 0; b < bodies_.size(); ++b) {
+                const TiedBody& body = bodies_[b];
+                const RigidBodyState& state = state_.rigidBodies[b];
+                Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+                for (auto node : body.nodes) {
+                    force += ku[node];
+                    torque += (x0[node] - state.centre).cross(ku[node]);
+                }
+                const Eigen::Vector3d linear = force / body.mass;
+                const Eigen::Vector3d angular = (state.rotation * body.inertia * state.rotation.transpose()).inverse() * torque;
+                for (auto node : body.nodes) u.set(node, linear + angular.cross(x0[node] - state.centre));
+            }
+            double kMk = 0;
+            for (std::size_t i = 0; i < n; ++i) kMk += ku[i].dot(u[i]);
+            lambda = kMk / uKu;
         }
     }
     return 2.0 / std::sqrt(lambda);

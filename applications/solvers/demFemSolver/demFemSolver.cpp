@@ -347,7 +347,9 @@ int main(int argc, char* argv[])
         if (solver.time() > lastWritten) writeTimeDirectory(theCase, solver);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         std::printf("\nEnd: t = %g s after %lld FEM and %lld DEM steps in %s wall time\n", solver.time(), static_cast<long long>(solver.cycles()),
-                    static_cast<long long>(solver.cycles()) * steps.subCycles, duration(elapsed).c_str());
+                    // (the cycles before a restart counted at today's sub-cycling)
+                    static_cast<long long>(startCycles * steps.subCycles + solver.demStepsTaken()),
+                    duration(elapsed).c_str());
         if (solver.fem().selectiveMass())
             std::printf("Selective mass scaling: %.1f conjugate-gradient iterations of the mass solve per FEM step\n", solver.fem().meanMassSolveIterations());
         std::printf("Largest overlaps (at the health checks, every 200 cycles): %.3g of a radius, into the membrane %.3g mm\n", deepest.overlap,

@@ -438,10 +438,6 @@ def setup(apps: dict, base: Path) -> None:
     # These cases are about inputs and faults, not physics: no hold for equilibrium after endTime
     # (a held run lasts 100 times longer, and many times that under the sanitizers).
     set_value(CONTROL, "hold", "no")(base)
-    # The faults' 20 ms ramps of the full strain are no quasi-static load: at the tutorials'
-    # selective mass scaling x7 (steps of 0.14 ms) the energy account of their first two steps
-    # errs by 5.5 to 6.7 % of the then tiny energies and the run is stopped; at x4 it passes.
-    set_value(CONTROL, "selectiveMassScaling", "4")(base)
     result = subprocess.run([apps["gripperMesh"], "-case", str(base)], capture_output=True, text=True, timeout=120)
     if result.returncode != 0:
         sys.exit(f"gripperMesh failed on the base case:\n{result.stdout}\n{result.stderr}")

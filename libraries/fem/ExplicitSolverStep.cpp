@@ -58,11 +58,12 @@ void ExplicitSolver::checkEnergy(double dt) const
     const EnergyAccount& e = state_.energy;
     const double values[] = {e.internal, e.hourglass, e.kinetic, e.externalWork, e.eigenstrainWork, e.damping};
     const bool finite = std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); });
-    // Not over the first steps of a run: a load that starts at full rate (the tests' 10 ms ramps
-    // at the scaled mass's step of 0.12 ms) is booked there with an error of 5 to 7 % of the then
-    // tiny energies, which the later steps absorb (0.1 to 0.9 % from step 15 on). An unstable step
-    // grows its highest modes several-fold per step, so the checks from step 10 on still catch it.
-    const bool startingUp = state_.stepCount < kEnergyCheckFirstStep;
+    // With selective mass scaling, not over the first steps of a run: a load that starts at full
+    // rate (the tests' 10 ms ramps at the scaled mass's step of 0.12 ms, five times the lumped one)
+    // is booked there with an error of 5 to 7 % of the then tiny energies, which the later steps
+    // absorb (0.1 to 0.9 % from step 15 on). An unstable step grows its highest modes several-fold
+    // per step, so the checks from step 10 on still catch it (and the element check every step).
+    const bool startingUp = massIsScaled() && state_.stepCount < kEnergyCheckFirstStep;
     if (finite && (startingUp || e.scale() < energyFloor_ || e.relativeBalanceError() <= options_.energyBalanceTolerance)) return;
     std::ostringstream msg;
     msg << "unstable run stopped at step " << state_.stepCount << ", t = " << state_.time << " s: ";

@@ -174,9 +174,8 @@ void CoupledSolver::chooseTimeSteps()
     if (t.automatic && t.autoSubCycles) {
         // The membrane's step, and as many DEM sub-steps in it as keep the DEM step at its factor
         // of the Rayleigh step (a scaled membrane mass allows several times the 10 of the paper).
-        const double demStable = t.demSafetyFactor * steps_.rayleigh;
         steps_.fem = femStable;   // (the wall contacts' limit is applied at the first check: no contact lists yet)
-        steps_.subCycles = std::max(1, static_cast<int>(std::ceil(steps_.fem / demStable - 1e-9)));
+        steps_.subCycles = autoSubCycles(steps_.fem);
         steps_.dem = steps_.fem / steps_.subCycles;
     } else if (t.automatic) {
         steps_.dem = t.demSafetyFactor * steps_.rayleigh;
@@ -260,10 +259,14 @@ bool CoupledSolver::updateTimeSteps()
     // A margin, so that the step is not cut again at every check while the mesh keeps shrinking.
     steps_.fem = 0.9 * stable;
     // With subCycles auto the DEM keeps its own step: fewer sub-steps in the shorter FEM step.
-    if (settings_.control.timeStep.autoSubCycles)
-        steps_.subCycles = std::max(1, static_cast<int>(std::ceil(steps_.fem / (settings_.control.timeStep.demSafetyFactor * steps_.rayleigh) - 1e-9)));
+    if (settings_.control.timeStep.autoSubCycles) steps_.subCycles = autoSubCycles(steps_.fem);
     steps_.dem = steps_.fem / steps_.subCycles;
     return true;
+}
+
+int CoupledSolver::autoSubCycles(double femStep) const
+{
+    return std::max(1, static_cast<int>(std::ceil(femStep / (settings_.control.timeStep.demSafetyFactor * steps_.rayleigh) - 1e-9)));
 }
 
 void CoupledSolver::restoreTimeSteps(double demStep, double femStep)

@@ -151,6 +151,8 @@ private:
     double membraneVolume_ = 0;   // reference volume, for the hourglass check's energy floor
     bool stepLimitedByContact_ = false;
     std::int64_t demStepsTaken_ = 0;
+    // subCycles auto: the DEM sub-steps that keep the DEM step at demSafetyFactor in a FEM step.
+    int autoSubCycles(double femStep) const;
 };
 
 } // namespace softgrain::coupling

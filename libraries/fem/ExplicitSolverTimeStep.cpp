@@ -112,17 +112,16 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
     const ReciprocalMass* reciprocal = reciprocalMass();
     const bool scaled = consistent || reciprocal;
     auto freeMask = [&](std::size_t i, int c) { return !(constrained_[i] & (1u << c)); };
-    NodalVectors mu(n), ku(n);
+    NodalVectors ku(n);
     double lambda = 0;
     for (int it = 0; it < iterations; ++it) {
-        // Normalise in the mass norm (the lumped one for the reciprocal mass: its quotient needs none).
-        for (std::size_t i = 0; i < n; ++i)
-            for (int c = 0; c < 3; ++c)
-                if (!freeMask(i, c)) component(u, i, c) = 0;
+        // Normalise in the lumped mass norm (the scaled masses' quotient needs no normalisation).
         double norm = 0;
-        if (consistent) consistent->multiply(u, mu, threadCount());
         for (std::size_t i = 0; i < n; ++i)
-            for (int c = 0; c < 3; ++c) norm += (consistent ? component(mu, i, c) : mass_[i] * component(u, i, c)) * component(u, i, c);
+            for (int c = 0; c < 3; ++c) {
+                if (!freeMask(i, c)) component(u, i, c) = 0;
+                norm += mass_[i] * component(u, i, c) * component(u, i, c);
+            }
         norm = std::sqrt(norm);
         const double h = 1e-7 * lengthScale;
         for (std::size_t i = 0; i < n; ++i)

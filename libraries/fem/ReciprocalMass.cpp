@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
-#include "fem/ParallelReduce.hpp"
+#include "fem/ConjugateGradients.hpp"
 
 namespace softgrain::fem {
 
@@ -159,43 +158,15 @@ void ReciprocalMass::accelerations(const NodalVectors& force, NodalVectors& acce
 
 void ReciprocalMass::momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads) const
 {
-    // Conjugate gradients on H p = v, preconditioned by D (H D lies within [1 / (1 + beta), 1]).
+    // Conjugate gradients on H p = v, preconditioned by D (H D lies within [1 / (1 + beta), 1]),
+    // from the lumped momenta D v.
     const std::size_t n = lumped_.size();
-    if (momentum.size() != n) momentum = NodalVectors(n);
-    NodalVectors r(n), z(n), q(n), direction(n);
-    const double bb = deterministicSum<1>(n, threads, [&](std::size_t i) {
-        // First guess: the lumped momenta; its residual v - H D v.
-        momentum.set(i, lumped_[i] * velocity[i]);
-        return std::array<double, 1>{lumped_[i] * velocity[i].squaredNorm()};
-    })[0];
-    if (!(bb > 0)) return;
-    accelerations(momentum, q, threads);
-    double rz = deterministicSum<1>(n, threads, [&](std::size_t i) {
-        r.set(i, velocity[i] - q[i]);
-        z.set(i, lumped_[i] * r[i]);
-        direction.set(i, z[i]);
-        return std::array<double, 1>{r[i].dot(z[i])};
-    })[0];
-    const double target = 1e-24 * bb;
-    for (int it = 0; it < 2000 && rz > target; ++it) {
-        accelerations(direction, q, threads);
-        const double pq = deterministicSum<1>(n, threads, [&](std::size_t i) { return std::array<double, 1>{direction[i].dot(q[i])}; })[0];
-        const double step = rz / pq;
-        const double rzNew = deterministicSum<1>(n, threads, [&](std::size_t i) {
-            momentum.add(i, step * direction[i]);
-            r.add(i, -step * q[i]);
-            z.set(i, lumped_[i] * r[i]);
-            return std::array<double, 1>{r[i].dot(z[i])};
-        })[0];
-        const double ratio = rzNew / rz;
-        rz = rzNew;
-        for (std::size_t i = 0; i < n; ++i) direction.set(i, z[i] + ratio * direction[i]);
-    }
-    if (rz > target) {
-        std::ostringstream msg;
-        msg << "reciprocal mass: the momenta of the velocities did not converge (relative residual " << std::sqrt(rz / bb) << ")";
-        throw std::runtime_error(msg.str());
-    }
+    momentum = NodalVectors(n);
+    for (std::size_t i = 0; i < n; ++i) momentum.set(i, lumped_[i] * velocity[i]);
+    ConjugateGradientScratch scratch;
+    conjugateGradients(velocity, momentum, [&](const NodalVectors& p, NodalVectors& q) { accelerations(p, q, threads); },
+                       [this](std::size_t i, const Eigen::Vector3d& r) { return Eigen::Vector3d(lumped_[i] * r); }, threads, 1e-12, 2000, scratch,
+                       "reciprocal mass: the momenta of the velocities");
 }
 
 } // namespace softgrain::fem

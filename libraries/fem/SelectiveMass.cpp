@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Dense>
 
-#include "fem/ParallelReduce.hpp"
+#include "fem/ConjugateGradients.hpp"
 
 namespace softgrain::fem {
 
@@ -114,62 +113,11 @@ void SelectiveMass::multiply(const NodalVectors& x, NodalVectors& y, int threads
 
 int SelectiveMass::solve(const NodalVectors& rhs, NodalVectors& a, int threads, double tolerance, int maxIterations) const
 {
-    const std::size_t n = lumped_.size();
-    for (auto* v : {&scratchP_, &scratchQ_, &scratchZ_, &scratchR_})
-        if (v->size() != n) *v = NodalVectors(n);
-    if (a.size() != n) a = NodalVectors(n);
-    NodalVectors &r = scratchR_, &z = scratchZ_, &p = scratchP_, &q = scratchQ_;
-    const auto& dinv = diagonal_;
-    multiply(a, q, threads);
-    // r = b - M a, z = D^-1 r, and the norms r.D^-1 r of r and of b.
-    const auto start = deterministicSum<2>(n, threads, [&](std::size_t i) {
-        r.x[i] = rhs.x[i] - q.x[i];
-        r.y[i] = rhs.y[i] - q.y[i];
-        r.z[i] = rhs.z[i] - q.z[i];
-        z.x[i] = r.x[i] / dinv[3 * i];
-        z.y[i] = r.y[i] / dinv[3 * i + 1];
-        z.z[i] = r.z[i] / dinv[3 * i + 2];
-        p.x[i] = z.x[i];
-        p.y[i] = z.y[i];
-        p.z[i] = z.z[i];
-        return std::array<double, 2>{r.x[i] * z.x[i] + r.y[i] * z.y[i] + r.z[i] * z.z[i],
-                                     rhs.x[i] * rhs.x[i] / dinv[3 * i] + rhs.y[i] * rhs.y[i] / dinv[3 * i + 1] + rhs.z[i] * rhs.z[i] / dinv[3 * i + 2]};
-    });
-    double rz = start[0];
-    const double target = tolerance * tolerance * start[1];
-    if (rz <= target) return 0;
-    for (int it = 1; it <= maxIterations; ++it) {
-        multiply(p, q, threads);
-        const double pq = deterministicSum<1>(n, threads, [&](std::size_t i) {
-            return std::array<double, 1>{p.x[i] * q.x[i] + p.y[i] * q.y[i] + p.z[i] * q.z[i]};
-        })[0];
-        const double step = rz / pq;
-        const double rzNew = deterministicSum<1>(n, threads, [&](std::size_t i) {
-            a.x[i] += step * p.x[i];
-            a.y[i] += step * p.y[i];
-            a.z[i] += step * p.z[i];
-            r.x[i] -= step * q.x[i];
-            r.y[i] -= step * q.y[i];
-            r.z[i] -= step * q.z[i];
-            z.x[i] = r.x[i] / dinv[3 * i];
-            z.y[i] = r.y[i] / dinv[3 * i + 1];
-            z.z[i] = r.z[i] / dinv[3 * i + 2];
-            return std::array<double, 1>{r.x[i] * z.x[i] + r.y[i] * z.y[i] + r.z[i] * z.z[i]};
-        })[0];
-        if (rzNew <= target) return it;
-        const double ratio = rzNew / rz;
-        rz = rzNew;
-#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 8192)
-        for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-            p.x[i] = z.x[i] + ratio * p.x[i];
-            p.y[i] = z.y[i] + ratio * p.y[i];
-            p.z[i] = z.z[i] + ratio * p.z[i];
-        }
-    }
-    std::ostringstream msg;
-    msg << "selective mass scaling: the mass matrix solve did not converge in " << maxIterations << " iterations (relative residual "
-        << std::sqrt(rz / start[1]) << ", tolerance " << tolerance << ")";
-    throw std::runtime_error(msg.str());
+    const auto jacobi = [this](std::size_t i, const Eigen::Vector3d& r) {
+        return Eigen::Vector3d(r.x() / diagonal_[3 * i], r.y() / diagonal_[3 * i + 1], r.z() / diagonal_[3 * i + 2]);
+    };
+    return conjugateGradients(rhs, a, [&](const NodalVectors& p, NodalVectors& q) { multiply(p, q, threads); }, jacobi, threads, tolerance,
+                              maxIterations, scratch_, "selective mass scaling: the mass matrix solve");
 }
 
 } // namespace softgrain::fem

@@ -22,6 +22,7 @@
 #include <span>
 #include <vector>
 
+#include "fem/ConjugateGradients.hpp"
 #include "fem/NodalVectors.hpp"
 #include "fem/NodeElementAdjacency.hpp"
 #include "mesh/HexMesh.hpp"
@@ -52,7 +53,6 @@ public:
     double pointLoadMass(std::size_t node) const { return pointLoadMass_[node]; }
     std::span<const double> pointLoadMasses() const { return pointLoadMass_; }
     std::span<const double> diagonal() const { return diagonal_; }
-    std::span<const double> beta() const { return beta_; }
     double largestBeta() const { return largestBeta_; }
 
 private:
@@ -66,7 +66,8 @@ private:
     std::vector<std::uint8_t> free_;
     NodeElementAdjacency adjacency_;
     double largestBeta_ = 0;
-    mutable NodalVectors scratchMean_, scratchP_, scratchQ_, scratchZ_, scratchR_;
+    mutable NodalVectors scratchMean_;
+    mutable ConjugateGradientScratch scratch_;
 };
 
 } // namespace softgrain::fem

@@ -149,7 +149,9 @@ TEST(ReciprocalMass, PointLoadMassBoundsTheExactOne)
         std::cout << passes << " passes: point-load mass " << bound << " (exact " << exact << ", lumped " << lumped << ")\n";
         EXPECT_LE(bound, exact * (1 + 1e-12));
         EXPECT_GT(bound, 5.0 * lumped);
-        if (passes == 4) EXPECT_NEAR(bound, exact, 1e-12 * exact);   // (S^4)_ii is the p = 4 value itself
+        if (passes == 4) {
+            EXPECT_NEAR(bound, exact, 1e-12 * exact);   // (S^4)_ii is the p = 4 value itself
+        }
     }
 }
 

@@ -32,7 +32,7 @@ endif()
 
 enable_testing()
 
-foreach(lib core mesh io dem fem coupling)
+foreach(lib core mesh io dem fem coupling postProcessing)
   if(EXISTS ${CMAKE_SOURCE_DIR}/libraries/${lib}/CMakeLists.txt)
     add_subdirectory(libraries/${lib})
   endif()
@@ -43,3 +43,6 @@ add_subdirectory(applications)
 if(EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()
+
+# Benchmarks: built on request only (EXCLUDE_FROM_ALL), never by CI.
+add_subdirectory(benchmarks)

@@ -16,4 +16,12 @@ std::optional<std::string> nearestName(std::string_view name, std::span<const st
 // "a, b, c" in sorted order.
 std::string joinSorted(std::vector<std::string> names);
 
+// The names of a selection table's entries (any range of rows with a `name` member), in its order.
+std::vector<std::string> namesOf(const auto& table)
+{
+    std::vector<std::string> names;
+    for (const auto& entry : table) names.emplace_back(entry.name);
+    return names;
+}
+
 } // namespace softgrain::core

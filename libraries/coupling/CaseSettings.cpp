@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/Dictionary.hpp"
+#include "core/Suggest.hpp"
 #include "coupling/ParticleInputs.hpp"
 #include "fem/Eigenstrain.hpp"
 
@@ -14,12 +15,7 @@ namespace {
 
 using core::Dictionary;
 
-std::vector<std::string> namesOf(auto&& entries)
-{
-    std::vector<std::string> names;
-    for (const auto& e : entries) names.emplace_back(e.name);
-    return names;
-}
+using core::namesOf;
 
 ControlSettings readControl(const Dictionary& d)
 {

@@ -188,7 +188,7 @@ void CoupledSolver::chooseTimeSteps()
         steps_.dem = t.fixedDemStep;
         steps_.fem = steps_.dem * steps_.subCycles;
         if (steps_.fem > steps_.femCritical)
-            throw SimulationFailure("the fixed FEM step " + std::to_string(steps_.fem) + " s (demTimeStep x subCycles) is above the membrane's critical step "
+            throw FixedTimeStepRefused("the fixed FEM step " + std::to_string(steps_.fem) + " s (demTimeStep x subCycles) is above the membrane's critical step "
                                     + std::to_string(steps_.femCritical) + " s: the run would blow up. Reduce system/controlDict timeStep/demTimeStep or subCycles, "
                                     "raise quasiStatic/membraneMassScaling, or use timeStep { mode automatic; }");
         if (particles.size()) {

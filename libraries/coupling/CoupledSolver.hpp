@@ -24,6 +24,13 @@ struct SimulationFailure : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The case's fixed time step refused (above the membrane's critical step): a fault of the input
+// controlDict timeStep/demTimeStep, which the application names; other failures keep their own
+// message.
+struct FixedTimeStepRefused : SimulationFailure {
+    using SimulationFailure::SimulationFailure;
+};
+
 struct TimeSteps {
     double dem = 0, fem = 0;
     int subCycles = 1;

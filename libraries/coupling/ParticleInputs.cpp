@@ -4,17 +4,14 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/Suggest.hpp"
+
 namespace softgrain::coupling {
 namespace {
 
 using core::Dictionary;
 
-template <class Table> std::vector<std::string> namesOf(const Table& table)
-{
-    std::vector<std::string> names;
-    for (const auto& entry : table) names.emplace_back(entry.name);
-    return names;
-}
+using core::namesOf;
 
 // Coefficients each sub-model reads, from the sub-dictionary named after it.
 const std::map<std::string, std::vector<std::string>>& modelCoefficients()

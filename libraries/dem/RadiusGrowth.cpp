@@ -5,12 +5,9 @@
 
 namespace softgrain::dem {
 
-RadiusGrowth::RadiusGrowth(const RadiusGrowthSettings& settings, const ParticleData& particles) : settings_(settings)
+RadiusGrowth::RadiusGrowth(const RadiusGrowthSettings& settings, const ParticleData& particles)
+    : settings_(settings), shape_(core::rampLawByName(settings.law))
 {
-    if (settings.law == "smoothStep")
-        smooth_ = true;
-    else if (settings.law != "linear")
-        throw std::invalid_argument("unknown radius growth law '" + settings.law + "'; valid names: linear smoothStep");
     if (!(settings.endTime > settings.startTime))
         throw std::invalid_argument("radius growth: endTime must be after startTime");
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -22,8 +19,9 @@ RadiusGrowth::RadiusGrowth(const RadiusGrowthSettings& settings, const ParticleD
 
 double RadiusGrowth::normalisedTime(double time) const
 {
+    if (time <= settings_.startTime) return 0.0;   // the step law is 1 at tau = 0: nothing before the start
     const double tau = std::clamp((time - settings_.startTime) / (settings_.endTime - settings_.startTime), 0.0, 1.0);
-    return smooth_ ? tau * tau * (3.0 - 2.0 * tau) : tau;
+    return shape_(tau);
 }
 
 double RadiusGrowth::strain(double time) const

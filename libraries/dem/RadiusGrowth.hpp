@@ -1,11 +1,12 @@
 #pragma once
 // Radius growth of the particles of one chamber, for the expansion mode: the paper's
 // eps_e = alpha (T1 - T0) tau with tau the normalised time (model.md), r = r0 (1 + eps_e).
-// The law is selectable by name: "linear" (tau itself) or "smoothStep" (3 tau^2 - 2 tau^3,
-// which starts and ends with zero growth rate and so without a jolt).
+// The law is any of core's ramp laws by name (core/RampLaw.hpp: linear, smoothStep, step), the
+// same table as the membrane's eigenstrain.
 //
 // Mass handling: the mass is kept constant (the material swells, it does not gain matter), so
 // the density falls as 1/(1+eps_e)^3; the inertia follows the radius, I = 2/5 m r^2.
+#include "core/RampLaw.hpp"
 #include "dem/ParticleData.hpp"
 
 #include <string>
@@ -35,7 +36,7 @@ public:
 
 private:
     RadiusGrowthSettings settings_;
-    bool smooth_ = false;
+    core::RampShape shape_;
     std::vector<std::size_t> growing_;
     std::vector<double> referenceRadius_;
 };

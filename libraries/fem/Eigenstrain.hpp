@@ -2,20 +2,14 @@
 // Isotropic eigenstrain eps(t) applied multiplicatively: F = Fe F_theta, F_theta = (1 + eps) I.
 // The stored energy per reference volume is J_theta W(Fe) with J_theta = (1 + eps)^3, so a free
 // element shrinks or swells by (1 + eps) in every direction without stress.
-#include <span>
-#include <string>
-#include <string_view>
+#include "core/RampLaw.hpp"
 
 namespace softgrain::fem {
 
-// Ramp shapes s(tau) over normalised time tau in [0, 1], s(0) = 0, s(1) = 1, by name.
-using RampShape = double (*)(double tau);
-struct RampLawEntry {
-    std::string_view name;
-    RampShape shape;
-};
-std::span<const RampLawEntry> rampLaws();
-RampShape rampLawByName(std::string_view name);   // throws std::invalid_argument listing names
+// The ramp laws are core's one table (core/RampLaw.hpp), shared with the particles' radius growth.
+using core::RampShape;
+using core::rampLawByName;
+using core::rampLaws;
 
 struct EigenstrainHistory {
     RampShape shape;

@@ -1,7 +1,6 @@
 # softgrain::postProcessing: what the post-processing utilities compute (tip kinematics, bending
 # angle, chamber volumes, element strain, the analytical bender), as a library so that tests call
-# the computations directly. Added by the post-processing applications' CMakeLists (the top level
-# lists only the solver libraries).
+# the computations directly.
 file(GLOB postProcessing_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(softgrain_postProcessing ${postProcessing_sources})
 add_library(softgrain::postProcessing ALIAS softgrain_postProcessing)

@@ -5,9 +5,3 @@ target_link_libraries(dem_tests PRIVATE softgrain::dem GTest::gtest_main)
 set_target_properties(dem_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 gtest_discover_tests(dem_tests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60)
 
-# The LIGGGHTS comparison driver (benchmarks/dem); built on request only, never by CI.
-if(EXISTS ${CMAKE_SOURCE_DIR}/benchmarks/dem/demSettlingBenchmark.cpp)
-  add_executable(demSettlingBenchmark EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/benchmarks/dem/demSettlingBenchmark.cpp)
-  target_link_libraries(demSettlingBenchmark PRIVATE softgrain::dem)
-  set_target_properties(demSettlingBenchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
-endif()

@@ -109,6 +109,31 @@ TEST(RadiusGrowth, LinearLawKeepsMassAndGrowsOnlyTheChosenChamber)
     EXPECT_THROW(RadiusGrowth(settings, p), std::invalid_argument);
 }
 
+// Every ramp law a case dictionary accepts (core's one table, which the actuation's check reads)
+// drives the radius growth: expansion with `law step;` once passed the check and then failed here
+// with a bare exception. Each law reaches the full strain at the end and none before the start.
+TEST(RadiusGrowth, EveryRampLawOfTheTableDrivesTheGrowth)
+{
+    const MaterialTable materials{test::particleMaterial()};
+    ParticleData p;
+    p.addSphere({}, 1e-3, 0, materials, 1);
+    RadiusGrowthSettings settings;
+    settings.chamber = 1;
+    settings.startTime = 1.0;
+    settings.endTime = 3.0;
+    ASSERT_EQ(core::rampLaws().size(), 3u);
+    for (const auto& law : core::rampLaws()) {
+        settings.law = std::string(law.name);
+        const RadiusGrowth growth(settings, p);
+        EXPECT_EQ(growth.strain(0.5), 0.0) << law.name;
+        EXPECT_EQ(growth.strain(1.0), 0.0) << law.name;
+        EXPECT_NEAR(growth.strain(3.0), 0.3, 1e-15) << law.name;
+        EXPECT_NEAR(growth.strain(2.0), 0.3 * law.shape(0.5), 1e-15) << law.name;
+    }
+    settings.law = "step";
+    EXPECT_NEAR(RadiusGrowth(settings, p).strain(1.001), 0.3, 1e-15);   // at once after the start
+}
+
 // Growing spheres in a simulation: two touching spheres push apart as they swell, and the
 // neighbour list notices growth (rebuild) without being told.
 TEST(RadiusGrowth, GrowingNeighboursRepelEachOther)

@@ -9,9 +9,3 @@ set_target_properties(fem_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURR
 gtest_discover_tests(fem_tests TEST_PREFIX "fem." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 240 ENVIRONMENT "OMP_NUM_THREADS=1")
 
-# The throughput benchmark (benchmarks/fem, not run by CI): cmake --build <build> --target femBenchmark
-if(EXISTS ${CMAKE_SOURCE_DIR}/benchmarks/fem/femBenchmark.cpp)
-  add_executable(femBenchmark EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/benchmarks/fem/femBenchmark.cpp)
-  target_link_libraries(femBenchmark PRIVATE softgrain::fem)
-  set_target_properties(femBenchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
-endif()

@@ -197,6 +197,7 @@ class Case:
     line_of: Optional[str] = None           # regex of the line it must name, in the edited `file`
     keyword: Optional[str] = None           # the message must say "keyword '<keyword>'"
     expect: list = field(default_factory=list)   # fragments: what was expected / the valid choices
+    absent: list = field(default_factory=list)   # fragments the message must not hold (a fault misattributed)
     status: int | tuple = 1                 # expected exit status(es) (1: input error)
     disabled: Optional[str] = None          # the defect that keeps this case from passing yet
 
@@ -358,6 +359,13 @@ CASES = [
          "timeStep { mode fixed; demTimeStep 1e-4; }: located at controlDict, exit 1",
          [replace_block(CONTROL, "timeStep", "timeStep { mode fixed; demTimeStep 1e-4; }")],
          file=CONTROL, line_of=r"demTimeStep", keyword="demTimeStep", expect=["above the membrane's critical step"]),
+    Case("demFemSolver.fixedStepOtherFault", "demFemSolver",
+         "a fixed, stable time step and pneumatic actuation of chamber 2, whose face group the mesh lacks: the fault named, not the time step",
+         [replace_block(CONTROL, "timeStep", "timeStep { mode fixed; demTimeStep 1e-8; }"),
+          set_value(ACTUATION, "actuation", "pneumatic"),
+          lambda c: write(c, ACTUATION, read(c, ACTUATION) + "\npneumatic { chamber 2; pressure 3000; law linear; }\n"),
+          replace_text(MSH, '"chamber2"', '"cavity2"')],
+         status=2, expect=["actuation chamber chamber2 is not in the mesh"], absent=["demTimeStep"]),
     Case("demFemSolver.missingParticles", "demFemSolver", "0/particles does not exist",
          [remove(PARTICLES)], file=PARTICLES, expect=["cannot open the particles file"]),
     Case("demFemSolver.particleRowTooShort", "demFemSolver", "a particle row with 12 of 13 numbers",
@@ -487,6 +495,9 @@ def run_case(apps: dict, base: Path, work: Path, case: Case) -> tuple[list[str],
     for fragment in case.expect:
         if fragment not in message:
             failures.append(f"the message does not say '{fragment}'")
+    for fragment in case.absent:
+        if fragment in message:
+            failures.append(f"the message says '{fragment}', which is not the fault")
     if failures:
         failures.append(f"stdout tail:\n{result.stdout[-1500:]}")
     return failures, message, result.returncode
@@ -527,9 +538,8 @@ L 0.048, 16 particles in `0/particles`), breaks one thing and runs the applicati
 directory (so paths start with `./`, cut here). A case passes when the exit status is the
 expected one (not 0, not a signal), it ends within 60 s, and the message names the file, the line
 where there is one, the keyword, and what was expected. A case found failing the standard is
-registered as `reliability.DISABLED_<id>` (the table says "known defect") until it is fixed; the
-five found so far (a misspelt solidFraction, a missing startTime, a refused fixed time step,
-particles outside their cavity or overlapping at the start) are fixed and enabled.
+registered as `reliability.DISABLED_<id>` (the table says "known defect") until it is fixed;
+none is disabled: every case below meets the standard.
 """
 
 DOC_FOOTER = """

@@ -162,12 +162,12 @@ int main(int argc, char* argv[])
         if (start.value > 0)
             for (const char* f : {"fem.state", "dem.state", "solverState"}) inputs.push_back(theCase.time(start.name) / f);
         core::recordProvenance(theCase.root(), "demFemSolver", inputs);
-        // A time step the case fixed is an input: a refusal names controlDict's entry.
+        // A time step the case fixed is an input: its refusal names controlDict's entry (and only
+        // its refusal: any other fault keeps its own message).
         const auto makeSolver = [&] {
             try {
                 return std::make_unique<coupling::CoupledSolver>(settings, mesh, std::move(particles));
-            } catch (const std::exception& e) {
-                if (settings.control.timeStep.automatic) throw;
+            } catch (const coupling::FixedTimeStepRefused& e) {
                 throw control.subDict("timeStep").error("demTimeStep", e.what());
             }
         };

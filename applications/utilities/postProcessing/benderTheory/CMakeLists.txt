@@ -1,5 +1,2 @@
-if(NOT TARGET softgrain_postProcessing)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/libraries/postProcessing ${CMAKE_BINARY_DIR}/libraries/postProcessing)
-endif()
 add_executable(benderTheory benderTheory.cpp)
 target_link_libraries(benderTheory PRIVATE softgrain::postProcessing)

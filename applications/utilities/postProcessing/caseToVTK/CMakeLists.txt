@@ -1,5 +1,2 @@
-if(NOT TARGET softgrain_postProcessing)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/libraries/postProcessing ${CMAKE_BINARY_DIR}/libraries/postProcessing)
-endif()
 add_executable(caseToVTK caseToVTK.cpp)
 target_link_libraries(caseToVTK PRIVATE softgrain::postProcessing softgrain::coupling)

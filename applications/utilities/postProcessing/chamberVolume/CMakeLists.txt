@@ -1,5 +1,2 @@
-if(NOT TARGET softgrain_postProcessing)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/libraries/postProcessing ${CMAKE_BINARY_DIR}/libraries/postProcessing)
-endif()
 add_executable(chamberVolume chamberVolume.cpp)
 target_link_libraries(chamberVolume PRIVATE softgrain::postProcessing)

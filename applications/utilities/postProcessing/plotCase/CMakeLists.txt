@@ -1,5 +1,2 @@
-if(NOT TARGET softgrain_postProcessing)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/libraries/postProcessing ${CMAKE_BINARY_DIR}/libraries/postProcessing)
-endif()
 add_executable(plotCase plotCase.cpp)
 target_link_libraries(plotCase PRIVATE softgrain::postProcessing)

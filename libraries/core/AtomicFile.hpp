@@ -3,10 +3,15 @@
 // page cache: after a power loss the new name can point at an empty or partial file. So every
 // atomic write flushes the file's data before the rename (syncFile) and the directory after it
 // (syncDirectory), which makes the rename itself durable. One fsync per file and one per
-// directory. core::writeFileAtomically (declared in core/Dictionary.hpp) does both.
+// directory. writeFileAtomically does both.
 #include <filesystem>
+#include <string_view>
 
 namespace softgrain::core {
+
+// Writes text to a file atomically: a temporary file beside it, flushed, renamed into place, and
+// the directory flushed.
+void writeFileAtomically(const std::filesystem::path& file, std::string_view text);
 
 // fsync of a regular file's data. Throws InputError naming the file when the disk refuses it
 // (EIO, ENOSPC: the data did not reach the disk).

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/AtomicFile.hpp"
 #include "core/Suggest.hpp"
 
 namespace softgrain::core {
@@ -485,7 +486,5 @@ void Dictionary::writeFile(const std::filesystem::path& file, std::string_view o
     text += body.toString();
     writeFileAtomically(file, text);
 }
-
-// writeFileAtomically: core/AtomicFile.cpp.
 
 } // namespace softgrain::core

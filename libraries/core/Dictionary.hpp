@@ -103,7 +103,4 @@ template <> std::vector<double> Dictionary::get<std::vector<double>>(std::string
 template <> std::vector<int> Dictionary::get<std::vector<int>>(std::string_view) const;
 template <> std::vector<std::string> Dictionary::get<std::vector<std::string>>(std::string_view) const;
 
-// Writes text to a file atomically: a temporary file beside it, flushed, then renamed.
-void writeFileAtomically(const std::filesystem::path& file, std::string_view text);
-
 } // namespace softgrain::core

@@ -1,6 +1,7 @@
 #include "core/TimeLeft.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace softgrain::core {
 
@@ -19,6 +20,15 @@ double TimeLeftEstimate::secondsLeft(double endTime, double step) const
     if (!(step > 0) || time_ >= endTime || steps_ <= previousSteps_) return 0.0;
     const double costPerStep = (wall_ - previousWall_) / static_cast<double>(steps_ - previousSteps_);
     return std::max(0.0, (endTime - time_) / step * costPerStep);
+}
+
+std::string formatDuration(double seconds)
+{
+    char text[32];
+    if (seconds < 120) std::snprintf(text, sizeof text, "%.0f s", seconds);
+    else if (seconds < 7200) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+    else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+    return text;
 }
 
 } // namespace softgrain::core

@@ -5,6 +5,7 @@
 // 288 mm finger it fell to a third), so that estimate under-read badly ("left 2.3 min" at 71 %
 // after 15 min of wall time).
 #include <cstdint>
+#include <string>
 
 namespace softgrain::core {
 
@@ -21,5 +22,8 @@ private:
     double time_ = 0, wall_ = 0, previousWall_ = 0;
     std::int64_t steps_ = 0, previousSteps_ = 0;
 };
+
+// A wall-clock duration as a progress line prints it: "45 s", "6.2 min", "1.3 h".
+std::string formatDuration(double seconds);
 
 } // namespace softgrain::core

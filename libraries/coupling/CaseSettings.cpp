@@ -209,6 +209,7 @@ CaseSettings readCaseSettings(const core::Case& theCase)
     control.allowUnread("startFrom");
     control.allowUnread("startTime");
     control.checkAllRead();
+    s.controlDict = control;
 
     const auto materials = Dictionary::readFile(theCase.constant("materialProperties"));
     s.membrane = readMembrane(materials.subDict("membrane"));

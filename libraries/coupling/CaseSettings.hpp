@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/Case.hpp"
+#include "core/Dictionary.hpp"
 #include "dem/ContactModel.hpp"
 #include "dem/Material.hpp"
 #include "dem/Vec3.hpp"
@@ -153,6 +154,7 @@ struct BoundarySettings {
 
 struct CaseSettings {
     ControlSettings control;
+    core::Dictionary controlDict;   // system/controlDict as read: the run's start (startFrom, startTime) and where its entries are
     BoundarySettings boundary;
     MembraneSettings membrane;
     EndBoardSettings endBoard;

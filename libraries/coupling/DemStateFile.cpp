@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "coupling/BinaryStream.hpp"
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
 

@@ -12,9 +12,10 @@
 //     membraneSolver [-case DIR]
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <string>
 
 #include "core/Application.hpp"
+#include "core/AtomicFile.hpp"
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
@@ -110,8 +111,8 @@ int main(int argc, char* argv[])
         // 3. Load steps, each relaxed to equilibrium.
         const auto out = theCase.root() / "postProcessing" / "membraneSolver" / "0";
         std::filesystem::create_directories(out);
-        std::ofstream table(out / "probe.dat");
-        table << "# loadFactor time steps probe_ux probe_uy probe_uz internalEnergy hourglassEnergy relativeBalanceError\n";
+        // The table is written once every load step is done, atomically: never half a table.
+        std::string table = "# loadFactor time steps probe_ux probe_uy probe_uz internalEnergy hourglassEnergy relativeBalanceError\n";
         for (double factor : loadSteps) {
             loadFactor = factor;
             int steps = 0;
@@ -132,9 +133,10 @@ int main(int argc, char* argv[])
             char line[512];
             std::snprintf(line, sizeof line, "%.10g %.10g %d %.10g %.10g %.10g %.10g %.10g %.3e\n", factor, solver.time(), steps, u.x(),
                           u.y(), u.z(), e.internal, e.hourglass, e.relativeBalanceError());
-            table << line;
+            table += line;
             if (residual >= tolerance) std::printf("Warning: load factor %g not converged in %d steps\n", factor, maxSteps);
         }
+        core::writeFileAtomically(out / "probe.dat", table);
         std::printf("Wrote %s\n", (out / "probe.dat").string().c_str());
         return 0;
     });

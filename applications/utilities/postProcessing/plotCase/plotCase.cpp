@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/Application.hpp"
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
 #include "io/StateFiles.hpp"

@@ -1,0 +1,70 @@
+#include "StartState.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/Dictionary.hpp"
+#include "core/Provenance.hpp"
+#include "coupling/DemStateFile.hpp"
+#include "coupling/FemStateFile.hpp"
+#include "io/StateFiles.hpp"
+
+namespace softgrain::solvers {
+
+namespace {
+
+// The particles as packed: none may start inside another or outside its cavity.
+void checkFreshStart(const coupling::CoupledSolver& solver, const coupling::CaseSettings& settings, const std::filesystem::path& particleFile)
+{
+    const auto d = solver.diagnostics();
+    if (d.largestOverlapFraction > settings.control.limits.maxOverlapFraction)
+        throw core::InputError({particleFile.string(), 0}, "", "particle " + std::to_string(d.largestOverlapParticle) + " starts with an overlap of "
+                                                                   + std::to_string(d.largestOverlapFraction) + " of its radius, above failure/maxOverlapFraction: "
+                                                                     "repack the chambers (packParticles)");
+    if (const std::size_t outside = solver.particlesOutside(); outside > 0)
+        throw core::InputError({particleFile.string(), 0}, "", std::to_string(outside)
+                                                                   + " particles lie outside their chamber's cavity (the chamber column names the cavity): repack the chambers (packParticles)");
+}
+
+// A restart continues bit for bit: the membrane's and the particles' complete states, every
+// tangential spring, and the time steps in use.
+void restoreRestart(coupling::CoupledSolver& solver, const std::filesystem::path& dir, const std::string& name)
+{
+    solver.fem().restoreState(coupling::readFemState(dir / "fem.state"));
+    solver.dem().restoreState(coupling::readDemState(dir / "dem.state"));
+    const auto state = core::Dictionary::readFile(dir / "solverState");
+    solver.restoreTimeSteps(state.getPositive("demTimeStep"), state.getPositive("femTimeStep"));
+    std::printf("Restarted from %s: membrane (fem.state), particles and their contact springs (dem.state), cycle %lld\n", name.c_str(),
+                static_cast<long long>(solver.cycles()));
+}
+
+} // namespace
+
+std::unique_ptr<coupling::CoupledSolver> startSolver(const core::Case& theCase, const coupling::CaseSettings& settings, const mesh::HexMesh& mesh,
+                                                     const core::RunStart& run)
+{
+    const auto& start = run.start;
+    const auto particleFile = theCase.time(start.name) / "particles";
+    auto particles = io::readParticles(particleFile, settings.particleMaterials.size());
+    std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
+    std::vector<std::filesystem::path> inputs{theCase.system("controlDict"), theCase.constant("materialProperties"), theCase.constant("contactProperties"),
+                                              theCase.constant("actuationProperties"), theCase.constant("membrane.msh"), particleFile};
+    if (start.value > 0)
+        for (const char* f : {"fem.state", "dem.state", "solverState"}) inputs.push_back(theCase.time(start.name) / f);
+    core::recordProvenance(theCase.root(), "demFemSolver", inputs);
+
+    // A time step the case fixed is an input: its refusal names controlDict's entry (and only its
+    // refusal: any other fault keeps its own message).
+    std::unique_ptr<coupling::CoupledSolver> solver;
+    try {
+        solver = std::make_unique<coupling::CoupledSolver>(settings, mesh, std::move(particles));
+    } catch (const coupling::FixedTimeStepRefused& e) {
+        throw settings.controlDict.subDict("timeStep").error("demTimeStep", e.what());
+    }
+    if (start.value == 0) checkFreshStart(*solver, settings, particleFile);
+    else restoreRestart(*solver, theCase.time(start.name), start.name);
+    return solver;
+}
+
+} // namespace softgrain::solvers

@@ -1,7 +1,5 @@
 #include "coupling/CaseSettings.hpp"
 
-#include <cstdio>
-#include <iostream>
 #include <map>
 #include <optional>
 
@@ -17,7 +15,7 @@ using core::Dictionary;
 
 using core::namesOf;
 
-ControlSettings readControl(const Dictionary& d)
+ControlSettings readControl(const Dictionary& d, const core::Messages& out)
 {
     ControlSettings c;
     c.endTime = d.getPositive("endTime");
@@ -57,7 +55,7 @@ ControlSettings readControl(const Dictionary& d)
         s.reciprocalSmoothingPasses = q.getOrDefault<int>("reciprocalSmoothingPasses", s.reciprocalSmoothingPasses);
         if (s.reciprocalSmoothingPasses < 1 || s.reciprocalSmoothingPasses > 64)
             throw q.error("reciprocalSmoothingPasses", "expected an integer from 1 to 64 (products with the smoothing operator per step)");
-        if (s.selectiveMassScaling > 1) std::cout << "Selecting selective mass scaling " << s.selectiveMassMethod << '\n';
+        if (s.selectiveMassScaling > 1) out.info("Selecting selective mass scaling %s\n", s.selectiveMassMethod.c_str());
         s.particleDensityScaling = q.getPositiveOrDefault("particleDensityScaling", 1.0);
         s.particleStiffnessScaling = q.getPositiveOrDefault("particleStiffnessScaling", 1.0);
         s.membraneDamping = q.getOrDefault<double>("membraneDamping", 0.0);
@@ -89,7 +87,7 @@ ControlSettings readControl(const Dictionary& d)
     return c;
 }
 
-MembraneSettings readMembrane(const Dictionary& d)
+MembraneSettings readMembrane(const Dictionary& d, const core::Messages& out)
 {
     MembraneSettings m;
     m.density = d.getPositive("density");
@@ -99,7 +97,7 @@ MembraneSettings readMembrane(const Dictionary& d)
         if (other != m.materialModel) d.allowUnread(other);
     const Dictionary& coeffs = d.subDict(m.materialModel);
     const double nu = coeffs.getInRange("poissonRatio", -1.0, 0.5, true, true);
-    std::cout << "Selecting membrane material " << m.materialModel << '\n';
+    out.info("Selecting membrane material %s\n", m.materialModel.c_str());
     if (m.materialModel == "neoHookean") {
         const double mu = coeffs.getPositive("shearModulus");
         m.material = fem::NeoHookean::fromShearAndPoisson(mu, nu);
@@ -109,7 +107,7 @@ MembraneSettings readMembrane(const Dictionary& d)
     const auto moduli = fem::smallStrainModuli(m.material);
     const auto formulations = namesOf(fem::kFormulations);
     const std::string formulation = d.getChoiceOrDefault("formulation", formulations, "onePointHourglass");
-    std::cout << "Selecting element formulation " << formulation << '\n';
+    out.info("Selecting element formulation %s\n", formulation.c_str());
     m.formulation = fem::formulationByName(formulation);
     if (d.found("hourglass")) {
         const Dictionary& h = d.subDict("hourglass");
@@ -134,21 +132,21 @@ MembraneSettings readMembrane(const Dictionary& d)
     }
     m.contactYoungsModulus = given ? *given : factor * moduli.young;
     if (given)
-        std::printf("Membrane as the particles' wall: Hertz, E = %.4g Pa (given), nu = %g\n", m.contactYoungsModulus, m.contactPoissonRatio);
+        out.info("Membrane as the particles' wall: Hertz, E = %.4g Pa (given), nu = %g\n", m.contactYoungsModulus, m.contactPoissonRatio);
     else
-        std::printf("Membrane as the particles' wall: Hertz, E = %.4g Pa (%g times the membrane's small-strain modulus %.4g Pa), nu = %g\n",
-                    m.contactYoungsModulus, factor, moduli.young, m.contactPoissonRatio);
+        out.info("Membrane as the particles' wall: Hertz, E = %.4g Pa (%g times the membrane's small-strain modulus %.4g Pa), nu = %g\n",
+                 m.contactYoungsModulus, factor, moduli.young, m.contactPoissonRatio);
     return m;
 }
 
-ActuationSettings readActuation(const Dictionary& d)
+ActuationSettings readActuation(const Dictionary& d, const core::Messages& out)
 {
     ActuationSettings a;
     static const std::vector<std::string> modes{"shrinkage", "expansion", "pneumatic", "vacuum"};
     a.modeName = d.getChoice("actuation", modes);
     for (const auto& other : modes)
         if (other != a.modeName) d.allowUnread(other);
-    std::cout << "Selecting actuation " << a.modeName << '\n';
+    out.info("Selecting actuation %s\n", a.modeName.c_str());
     a.mode = a.modeName == "shrinkage" ? ActuationMode::shrinkage
            : a.modeName == "expansion" ? ActuationMode::expansion
            : a.modeName == "pneumatic" ? ActuationMode::pneumatic
@@ -201,18 +199,19 @@ std::string toString(ActuationMode mode)
     return "?";
 }
 
-CaseSettings readCaseSettings(const core::Case& theCase)
+CaseSettings readCaseSettings(const core::Case& theCase, const core::Messages& messages)
 {
     CaseSettings s;
+    s.messages = messages;
     const auto control = Dictionary::readFile(theCase.system("controlDict"));
-    s.control = readControl(control);
+    s.control = readControl(control, messages);
     control.allowUnread("startFrom");
     control.allowUnread("startTime");
     control.checkAllRead();
     s.controlDict = control;
 
     const auto materials = Dictionary::readFile(theCase.constant("materialProperties"));
-    s.membrane = readMembrane(materials.subDict("membrane"));
+    s.membrane = readMembrane(materials.subDict("membrane"), messages);
     const Dictionary& board = materials.subDict("endBoard");
     s.endBoard.density = board.getPositive("density");
     s.endBoard.thickness = board.getPositive("thickness");
@@ -220,13 +219,13 @@ CaseSettings readCaseSettings(const core::Case& theCase)
     materials.checkAllRead();
 
     const auto contact = Dictionary::readFile(theCase.constant("contactProperties"));
-    auto particleContact = readContactSettings(contact);
+    auto particleContact = readContactSettings(contact, messages);
     s.contactSelection = particleContact.selection;
     s.contact = std::move(particleContact.model);
     contact.checkAllRead();
 
     const auto actuation = Dictionary::readFile(theCase.constant("actuationProperties"));
-    s.actuation = readActuation(actuation);
+    s.actuation = readActuation(actuation, messages);
     actuation.checkAllRead();
     return s;
 }

@@ -11,6 +11,7 @@
 
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
+#include "core/Messages.hpp"
 #include "dem/ContactModel.hpp"
 #include "dem/Material.hpp"
 #include "dem/Vec3.hpp"
@@ -155,6 +156,7 @@ struct BoundarySettings {
 struct CaseSettings {
     ControlSettings control;
     core::Dictionary controlDict;   // system/controlDict as read: the run's start (startFrom, startTime) and where its entries are
+    core::Messages messages = core::Messages::standard();   // where the solver's set-up lines go
     BoundarySettings boundary;
     MembraneSettings membrane;
     EndBoardSettings endBoard;
@@ -164,7 +166,8 @@ struct CaseSettings {
     ActuationSettings actuation;
 };
 
-CaseSettings readCaseSettings(const core::Case& theCase);
+// Prints what it selects ("Selecting ...") to messages, which the settings keep for the solver.
+CaseSettings readCaseSettings(const core::Case& theCase, const core::Messages& messages = core::Messages::standard());
 
 std::string toString(ActuationMode mode);
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -126,7 +125,7 @@ void CoupledSolver::setUpActuation()
         const TipLoad load = *a.tipLoad;
         fem_->addPointLoad(nodes, load.force / static_cast<double>(nodes.size()),
                            [load](double t) { return std::clamp((t - load.startTime) / load.rampTime, 0.0, 1.0); });
-        std::printf("Tip load: (%g %g %g) N on the end board, ramped from t = %g s over %g s\n", load.force.x(), load.force.y(), load.force.z(),
+        settings_.messages.info("Tip load: (%g %g %g) N on the end board, ramped from t = %g s over %g s\n", load.force.x(), load.force.y(), load.force.z(),
                     load.startTime, load.rampTime);
     }
     const fem::RampShape shape = fem::rampLawByName(a.law);
@@ -135,7 +134,7 @@ void CoupledSolver::setUpActuation()
         std::vector<std::int32_t> all(mesh_.hexes.size());
         std::iota(all.begin(), all.end(), 0);
         fem_->addEigenstrain(all, fem::EigenstrainHistory{shape, a.finalStrain, 0.0, a.actuationTime});
-        std::printf("Actuation: membrane eigenstrain %s to %g over %g s\n", a.law.c_str(), a.finalStrain, a.actuationTime);
+        settings_.messages.info("Actuation: membrane eigenstrain %s to %g over %g s\n", a.law.c_str(), a.finalStrain, a.actuationTime);
         break;
     }
     case ActuationMode::expansion: {
@@ -148,7 +147,7 @@ void CoupledSolver::setUpActuation()
         g.endTime = a.actuationTime;
         g.chamber = a.chamber;
         dem_->setRadiusGrowth(dem::RadiusGrowth(g, std::as_const(*dem_).particles()));
-        std::printf("Actuation: chamber %d particles grow %s by %g over %g s (mass constant)\n", a.chamber, a.law.c_str(), a.finalStrain, a.actuationTime);
+        settings_.messages.info("Actuation: chamber %d particles grow %s by %g over %g s (mass constant)\n", a.chamber, a.law.c_str(), a.finalStrain, a.actuationTime);
         break;
     }
     case ActuationMode::pneumatic:
@@ -157,7 +156,7 @@ void CoupledSolver::setUpActuation()
         if (!mesh_.faceGroups.count(group)) throw SimulationFailure("actuation chamber " + group + " is not in the mesh");
         const double p = a.pressure, duration = a.actuationTime;
         fem_->addFollowerPressure(group, [shape, p, duration](double t) { return p * shape(std::clamp(t / duration, 0.0, 1.0)); });
-        std::printf("Actuation: %s pressure %g Pa on %s, %s over %g s\n", toString(a.mode).c_str(), p, group.c_str(), a.law.c_str(), duration);
+        settings_.messages.info("Actuation: %s pressure %g Pa on %s, %s over %g s\n", toString(a.mode).c_str(), p, group.c_str(), a.law.c_str(), duration);
         break;
     }
     }
@@ -193,7 +192,7 @@ void CoupledSolver::chooseTimeSteps()
                                     "raise quasiStatic/membraneMassScaling, or use timeStep { mode automatic; }");
         if (particles.size()) {
             const auto assessment = dem::checkTimeStep(steps_.dem, particles, dem_->materials(), 1.0);
-            if (assessment.warning) std::cout << "Warning: " << *assessment.warning << '\n';
+            if (assessment.warning) settings_.messages.warning(*assessment.warning);
         }
     }
     // Whole FEM steps per write interval, so that time directories fall on round times.

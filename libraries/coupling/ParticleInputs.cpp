@@ -1,6 +1,5 @@
 #include "coupling/ParticleInputs.hpp"
 
-#include <iostream>
 #include <map>
 #include <stdexcept>
 
@@ -39,12 +38,12 @@ dem::MaterialTable readParticleMaterials(const Dictionary& d)
     return table;
 }
 
-ContactSettings readContactSettings(const Dictionary& d)
+ContactSettings readContactSettings(const Dictionary& d, const core::Messages& messages)
 {
     dem::ModelCoefficients coefficients;
     const auto slot = [&](const char* keyword, const char* role, const std::vector<std::string>& names, const std::string& fallback) {
         const std::string name = d.getChoiceOrDefault(keyword, names, fallback);
-        std::cout << "Selecting " << role << ' ' << name << '\n';
+        messages.info("Selecting %s %s\n", role, name.c_str());
         for (const auto& other : names)
             if (other != name) d.allowUnread(other);
         const auto known = modelCoefficients().find(name);

@@ -4,6 +4,7 @@
 // and the contact model (constant/contactProperties): each slot's sub-model by name, with its
 // coefficients in the sub-dictionary of that name.
 #include "core/Dictionary.hpp"
+#include "core/Messages.hpp"
 #include "dem/ContactModel.hpp"
 #include "dem/Material.hpp"
 
@@ -15,6 +16,6 @@ struct ContactSettings {
     dem::ContactModelSelection selection;
     dem::ContactModel model;
 };
-ContactSettings readContactSettings(const core::Dictionary& contactProperties);
+ContactSettings readContactSettings(const core::Dictionary& contactProperties, const core::Messages& messages = core::Messages::standard());
 
 } // namespace softgrain::coupling

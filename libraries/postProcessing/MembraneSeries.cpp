@@ -1,7 +1,6 @@
 #include "postProcessing/MembraneSeries.hpp"
 
 #include <filesystem>
-#include <iostream>
 
 #include "core/InputError.hpp"
 #include "mesh/MshReader.hpp"
@@ -18,12 +17,12 @@ mesh::HexMesh readCaseMesh(const core::Case& theCase, const std::vector<std::str
     return mesh;
 }
 
-std::vector<core::TimeDirectory> membraneTimes(const core::Case& theCase, const std::vector<core::TimeDirectory>& selected)
+std::vector<core::TimeDirectory> membraneTimes(const core::Case& theCase, const std::vector<core::TimeDirectory>& selected, const core::Messages& messages)
 {
     std::vector<core::TimeDirectory> withMembrane;
     for (const auto& t : selected) {
         if (std::filesystem::exists(theCase.time(t.name) / "membrane")) withMembrane.push_back(t);
-        else std::cout << "Skipping time " << t.name << ": no membrane file\n";
+        else messages.info("Skipping time %s: no membrane file\n", t.name.c_str());
     }
     if (withMembrane.empty())
         throw core::InputError({theCase.root().string(), 0}, "", "none of the selected time directories holds a membrane file");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/Case.hpp"
+#include "core/Messages.hpp"
 #include "io/StateFiles.hpp"
 #include "mesh/HexMesh.hpp"
 
@@ -19,7 +20,8 @@ namespace softgrain::postProcessing {
 mesh::HexMesh readCaseMesh(const core::Case& theCase, const std::vector<std::string>& requiredGroups);
 
 // The selected times that have a membrane file, in time order; throws core::InputError when none.
-std::vector<core::TimeDirectory> membraneTimes(const core::Case& theCase, const std::vector<core::TimeDirectory>& selected);
+std::vector<core::TimeDirectory> membraneTimes(const core::Case& theCase, const std::vector<core::TimeDirectory>& selected,
+                                               const core::Messages& messages = core::Messages::standard());
 
 io::MembraneState readMembraneAt(const core::Case& theCase, const core::TimeDirectory& time, const mesh::HexMesh& mesh);
 

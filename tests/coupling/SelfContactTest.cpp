@@ -240,7 +240,7 @@ TEST(SelfContact, ControlDictKeywordIsReadAndRangeChecked)
     std::filesystem::copy(std::filesystem::path(SOFTGRAIN_SOURCE_DIR) / "tutorials/shrinkage/dualChamber/constant", dir / "constant");
     const auto read = [&](const std::string& failure) {
         std::ofstream(dir / "system" / "controlDict") << "FoamFile { object controlDict; }\nendTime 0.1;\nwriteInterval 0.05;\n" << failure;
-        return coupling::readCaseSettings(core::Case(dir)).control.limits.minSelfContactGapFraction;
+        return coupling::readCaseSettings(core::Case(dir), core::Messages::quiet()).control.limits.minSelfContactGapFraction;
     };
     EXPECT_EQ(read(""), 0.1);
     EXPECT_EQ(read("failure { minSelfContactGapFraction 0.25; }\n"), 0.25);

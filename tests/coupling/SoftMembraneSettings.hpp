@@ -13,6 +13,7 @@ namespace softgrain::coupledTests {
 inline coupling::CaseSettings softMembraneSettings(double restitution = 0.5, double friction = 0.0)
 {
     coupling::CaseSettings s;
+    s.messages = core::Messages::quiet();   // tests print their own findings only
     s.membrane.materialModel = "neoHookean";
     s.membrane.material = fem::NeoHookean::fromShearAndPoisson(48100, 0.48);
     s.membrane.density = 950;

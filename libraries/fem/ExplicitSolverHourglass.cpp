@@ -1,4 +1,4 @@
-// ExplicitSolver, part 4: how far the one-point element's hourglass modes have grown, measured
+// ExplicitSolver's hourglass measure: how far the one-point element's hourglass modes have grown, measured
 // against the physical stabilisation whatever control the run uses (for the coupled solver's
 // health check: with hourglass control off, those modes cost nothing and grow unseen).
 #include "fem/ExplicitSolver.hpp"

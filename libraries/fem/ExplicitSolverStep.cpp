@@ -1,7 +1,8 @@
-// ExplicitSolver, part 2: the central-difference step, rigid bodies, health checks, restart.
+// ExplicitSolver: the central-difference step, rigid bodies, health checks, restart.
 #include "fem/ExplicitSolver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -19,7 +20,29 @@ using namespace detail;
 
 namespace {
 constexpr std::int64_t kEnergyCheckFirstStep = 10;   // checkEnergy's first checked step
-}
+
+// The velocity update's sums over the nodes, each named; deterministicSum adds them as an array in
+// a fixed order, so that the result does not depend on the thread count.
+struct NodeSums {
+    double externalWork = 0;          // of the external forces over [t_(n-1), t_n] (trapezoidal)
+    double dampingDissipation = 0;    // minus the damping forces' work over the same interval
+    double outOfBalanceSquared = 0;   // |fext - fint|^2 on the free components
+    double appliedSquared = 0;        // |fext|^2 on the free components
+    double kineticProduct = 0;        // 1/2 v_(n-1/2) M v_(n+1/2): the kinetic energy at t_n
+    double stoppableKinetic = 0;      // the same over the components kinetic damping may stop
+    double stiffnessQuotient = 0;     // dx.K dx of the last increment (Underwood)
+    double massQuotient = 0;          // dx.M dx of the same increment
+    double reactionSquared = 0;       // |fint|^2 on the prescribed components: the reactions
+
+    static constexpr std::size_t kCount = 9;
+    std::array<double, kCount> toArray() const
+    {
+        return {externalWork, dampingDissipation, outOfBalanceSquared, appliedSquared, kineticProduct,
+                stoppableKinetic, stiffnessQuotient, massQuotient, reactionSquared};
+    }
+    static NodeSums fromArray(const std::array<double, kCount>& a) { return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]}; }
+};
+} // namespace
 
 // ---------------------------------------------------------------- the step
 
@@ -220,10 +243,10 @@ void ExplicitSolver::step(double dt)
     const NodalVectors& fintPrevious = state_.previousInternalForce;
     const NodalVectors& dampingPrevious = state_.previousDampingForce;
     NodalVectors& dampingNow = dampingForce_;
-    const std::array<double, 9> workAndDamping = deterministicSum<9>(nNodes, threads, [&](std::size_t i) {
+    const NodeSums sums = NodeSums::fromArray(deterministicSum<NodeSums::kCount>(nNodes, threads, [&](std::size_t i) {
         const Eigen::Vector3d old = v[i];
         const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
-        if (bodyOfNode_[i] >= 0) return std::array<double, 9>{work, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        if (bodyOfNode_[i] >= 0) return NodeSums{.externalWork = work}.toArray();
         const double m = mass_[i];
         Eigen::Vector3d residual = fext[i] - fint[i];
         Eigen::Vector3d applied = fext[i];
@@ -262,11 +285,17 @@ void ExplicitSolver::step(double dt)
         // Underwood's Rayleigh quotient of the last increment: dx.K dx ~ dx.(fint_n - fint_(n-1)).
         const Eigen::Vector3d increment = dtPrevious * old;
         const Eigen::Vector3d stiffnessTimesIncrement = fint[i] - fintPrevious[i];
-        return std::array<double, 9>{work, -dampingWork, residual.squaredNorm(),
-                                     applied.squaredNorm(), products.sum(), freeKinetic,
-                                     increment.dot(stiffnessTimesIncrement),
-                                     sms ? dtPrevious * increment.dot(momentumOld) : m * increment.squaredNorm(), reactionSquared};
-    });
+        return NodeSums{.externalWork = work,
+                        .dampingDissipation = -dampingWork,
+                        .outOfBalanceSquared = residual.squaredNorm(),
+                        .appliedSquared = applied.squaredNorm(),
+                        .kineticProduct = products.sum(),
+                        .stoppableKinetic = freeKinetic,
+                        .stiffnessQuotient = increment.dot(stiffnessTimesIncrement),
+                        .massQuotient = sms ? dtPrevious * increment.dot(momentumOld) : m * increment.squaredNorm(),
+                        .reactionSquared = reactionSquared}
+            .toArray();
+    }));
     for (std::size_t k = 0; k < constraints_.size(); ++k)
         component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
 
@@ -279,16 +308,15 @@ void ExplicitSolver::step(double dt)
     // (late in a relaxation, the slowest one), used from the next step on.
     // A quotient above (2/dt)^2 is no mode of the mesh (the forces changed for another reason,
     // e.g. a jump in eigenstrain or load) and is ignored.
-    const double stiffnessQuotient = workAndDamping[6] + bodyStiffnessQuotient_;
-    const double massQuotient = workAndDamping[7] + bodyMassQuotient_;
+    const double stiffnessQuotient = sums.stiffnessQuotient + bodyStiffnessQuotient_;
+    const double massQuotient = sums.massQuotient + bodyMassQuotient_;
     if (options_.adaptiveDamping && massQuotient > 0 && stiffnessQuotient > 0) {
         const double omegaSquared = stiffnessQuotient / massQuotient;
         if (omegaSquared * dt * dt < 4.0) state_.adaptiveDamping = 2.0 * std::sqrt(omegaSquared);
     }
-    double outOfBalanceSquared = workAndDamping[2], externalSquared = workAndDamping[3];
-    outOfBalance_ = std::sqrt(outOfBalanceSquared + bodyOutOfBalance_);
-    externalNorm_ = std::sqrt(externalSquared + bodyExternal_);
-    reactionNorm_ = std::sqrt(workAndDamping[8]);
+    outOfBalance_ = std::sqrt(sums.outOfBalanceSquared + bodyOutOfBalance_);
+    externalNorm_ = std::sqrt(sums.appliedSquared + bodyExternal_);
+    reactionNorm_ = std::sqrt(sums.reactionSquared);
     kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
         if (bodyOfNode_[i] >= 0) return std::array<double, 1>{0.0};
         if (sms) return std::array<double, 1>{0.5 * (v.x[i] * momentum.x[i] + v.y[i] * momentum.y[i] + v.z[i] * momentum.z[i])};
@@ -297,13 +325,13 @@ void ExplicitSolver::step(double dt)
 
     // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
     //    structure is near a static equilibrium; all free motion is stopped there.
-    double dissipated = workAndDamping[1] + state_.pendingDissipation + bodyDissipation_;
+    double dissipated = sums.dampingDissipation + state_.pendingDissipation + bodyDissipation_;
     bodyDissipation_ = 0;
     state_.pendingDissipation = 0;
     // Stopping the motion changes the integrator's energy by minus the kinetic product
     // 1/2 v_(n-1/2) M v_(n+1/2), which is negative when high modes dominate near the step limit:
     // stop only when it removes energy, or the damping would pump the highest modes.
-    const double stoppable = workAndDamping[5] + bodyKineticStoppable(bodiesAtStart);
+    const double stoppable = sums.stoppableKinetic + bodyKineticStoppable(bodiesAtStart);
     if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic && stoppable > 0) {
         // The kinetic energy of t_n is still on the books at t_n; from t_(n+1) on it is dissipated.
         state_.pendingDissipation = stoppable;
@@ -357,10 +385,10 @@ void ExplicitSolver::step(double dt)
     energy.hourglass = elementSums[1];
     energy.hourglassDissipation += elementSums[2] * dtAverage;
     energy.eigenstrainWork += elementSums[3];
-    energy.externalWork += workAndDamping[0];
+    energy.externalWork += sums.externalWork;
     energy.damping += dissipated;
     const double previousStepKinetic = energy.kinetic;
-    energy.kinetic = workAndDamping[4] + bodyKineticAtStep;
+    energy.kinetic = sums.kineticProduct + bodyKineticAtStep;
     kineticGrowth_ = std::abs(previousStepKinetic) > 0 ? std::abs(energy.kinetic / previousStepKinetic) : 0.0;
     if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
 

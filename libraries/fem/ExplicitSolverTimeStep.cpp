@@ -1,4 +1,4 @@
-// ExplicitSolver, part 3: the stable time step (element estimate, power iteration).
+// ExplicitSolver's stable time step (element estimate, power iteration).
 #include "fem/ExplicitSolver.hpp"
 
 #include <algorithm>

@@ -27,3 +27,11 @@ target_compile_definitions(bendingStiffnessTests PRIVATE
 add_dependencies(bendingStiffnessTests gripperMesh demFemSolver bendingStiffness)
 gtest_discover_tests(bendingStiffnessTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# renderCase on a scene of known sizes, headless (it runs itself under xvfb-run): the particles
+# at their true radius in their chamber's colour, a motion on screen as in space, the side-by-side
+# picture and the animation.
+add_test(NAME postProcessing.renderCaseTrueSizes
+         COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_case_test.py ${SOFTGRAIN_BIN_DIR}/renderCase
+                 ${CMAKE_CURRENT_BINARY_DIR}/renderCaseTrueSizes)
+set_tests_properties(postProcessing.renderCaseTrueSizes PROPERTIES TIMEOUT 120 ENVIRONMENT "DISPLAY=")

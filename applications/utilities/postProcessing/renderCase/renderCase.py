@@ -87,16 +87,21 @@ class Scene:
         clip.SetClipFunction(plane)
         surface = vtk.vtkDataSetSurfaceFilter()
         surface.SetInputConnection(clip.GetOutputPort())
-        mapper = vtk.vtkDataSetMapper()
+        prop = self.add_surface(surface, MEMBRANE_COLOUR)
+        prop.EdgeVisibilityOn()
+        prop.SetEdgeColor(0.6, 0.6, 0.58)
+        prop.SetLineWidth(0.5)
+
+    def add_surface(self, surface, colour):
+        """An actor of one colour for a surface filter's output; returns its property."""
+        mapper = self.vtk.vtkDataSetMapper()
         mapper.SetInputConnection(surface.GetOutputPort())
         mapper.ScalarVisibilityOff()
-        actor = vtk.vtkActor()
+        actor = self.vtk.vtkActor()
         actor.SetMapper(mapper)
-        actor.GetProperty().SetColor(*MEMBRANE_COLOUR)
-        actor.GetProperty().EdgeVisibilityOn()
-        actor.GetProperty().SetEdgeColor(0.6, 0.6, 0.58)
-        actor.GetProperty().SetLineWidth(0.5)
+        actor.GetProperty().SetColor(*colour)
         self.renderer.AddActor(actor)
+        return actor.GetProperty()
 
     def add_particles(self, particles) -> None:
         vtk = self.vtk
@@ -148,13 +153,7 @@ class Scene:
         vtk = self.vtk
         surface = vtk.vtkDataSetSurfaceFilter()
         surface.SetInputData(board)
-        mapper = vtk.vtkDataSetMapper()
-        mapper.SetInputConnection(surface.GetOutputPort())
-        mapper.ScalarVisibilityOff()
-        actor = vtk.vtkActor()
-        actor.SetMapper(mapper)
-        actor.GetProperty().SetColor(*BOARD_COLOUR)
-        self.renderer.AddActor(actor)
+        self.add_surface(surface, BOARD_COLOUR)
 
     def add_label(self, text: str) -> None:
         label = self.vtk.vtkTextActor()

@@ -1,6 +1,8 @@
 #!/bin/bash
-# run_tutorial.sh PROJECT TUTORIAL WORKDIR: copies the tutorial and runs Allrun, then Allrun again
-# (which must refuse to redo finished steps), then Allclean (which must leave only the inputs).
+# run_tutorial.sh PROJECT TUTORIAL WORKDIR: copies the tutorial and runs Allrun, then its Allcheck
+# where it has one (is the answer physically right: each check names its reference), then Allrun
+# again (which must refuse to redo finished steps), then Allclean (which must leave only the
+# inputs).
 set -euo pipefail
 project="$1" tutorial="$2" work="$3/$2"
 . "$project/etc/bashrc"
@@ -9,6 +11,7 @@ cp -r "$project/tutorials/$tutorial" "$work"
 cd "$work"
 SOFTGRAIN_TEST=1 ./Allrun
 for log in log.*; do [ -s "$log" ] || { echo "empty $log"; exit 1; }; done
+if [ -x Allcheck ]; then ./Allcheck || { echo "tutorial $tutorial: its answer fails Allcheck"; exit 1; }; fi
 # (Into a file first: grep -q on a pipe would stop reading and break Allrun's pipe.)
 SOFTGRAIN_TEST=1 ./Allrun > rerun.out 2>&1
 grep -q "already run" rerun.out || { echo "Allrun reran finished steps:"; cat rerun.out; exit 1; }

@@ -5,7 +5,10 @@
 // signature). What the pictures show was checked by eye when this test was written (see
 // docs/postProcessing.md); the case is left in the temporary directory for a look.
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -66,6 +69,27 @@ TEST(PlotCase, WritesNonEmptyPngsOfABendingFinger)
         ASSERT_TRUE(std::filesystem::exists(png)) << png << '\n' << run.log;
         EXPECT_GT(std::filesystem::file_size(png), 1000u) << png;
         EXPECT_TRUE(isPng(png)) << png;
+    }
+    // The finger-shape window: true aspect ratio (size ratio -1), every point of both axes inside,
+    // and no narrower than 3/4 of its height with about five ticks along x (a straight finger in
+    // a strip-thin frame with overlapping tick labels was the fault). The synthetic finger spans
+    // z from 0 to -L and bends within x of the cavities' width.
+    {
+        std::ifstream script(dir / "postProcessing" / "plotCase" / "0" / "plots.gp");
+        std::string text((std::istreambuf_iterator<char>(script)), {});
+        const auto shape = text.find("fingerShape.png");
+        ASSERT_NE(shape, std::string::npos);
+        double x0 = 0, x1 = 0, z0 = 0, z1 = 0, tick = 0;
+        ASSERT_EQ(std::sscanf(text.c_str() + text.find("set xrange", shape), "set xrange [%lf:%lf]", &x0, &x1), 2) << text;
+        ASSERT_EQ(std::sscanf(text.c_str() + text.find("set yrange", shape), "set yrange [%lf:%lf]", &z0, &z1), 2) << text;
+        ASSERT_EQ(std::sscanf(text.c_str() + text.find("set xtics", shape), "set xtics %lf", &tick), 1) << text;
+        EXPECT_NE(text.find("set size ratio -1", shape), std::string::npos);
+        EXPECT_LE(z0, -1e3 * L);
+        EXPECT_GE(z1, 0.0);
+        EXPECT_GE(x1 - x0, 0.75 * (z1 - z0) - 1e-9);
+        EXPECT_LE((x1 - x0) / tick, 6.0);
+        EXPECT_GE((x1 - x0) / tick, 2.0);
+        EXPECT_NE(text.find("title 'reference axis", shape), std::string::npos);
     }
     // A second run keeps the plots unless told otherwise.
     EXPECT_EQ(runApplication(PLOT_CASE_EXE, dir).exitCode, 1);

@@ -113,8 +113,33 @@ std::string fingerImage(const core::Case& theCase, const core::TimeDirectory& ti
         std::printf("Finger image: time %s, %zu particles\n", time.name.c_str(), particles.size());
     }
     plot += join({singleQuoted(outer), " using (1e3*$1):(1e3*$2) with lines lc rgb 'gray60' title 'membrane', ", singleQuoted(chambers),
-                  " using (1e3*$1):(1e3*$2) with lines lw 2 lc rgb 'black' title 'cavities'"});
+                  " using (1e3*$1):(1e3*$2) with lines lw 0.5 lc rgb 'gray25' title 'cavity walls'"});
     return join({plot, "\nset size noratio\n"});
+}
+
+// The x and z ranges (mm) of the finger-shape plot: every point of the deformed and the reference
+// axis inside, at true aspect ratio in a frame no narrower than 3/4 of its height, so that a
+// straight finger is not a line in an empty frame and the bend shows; and a tick step giving
+// about five labelled ticks along x.
+std::string shapeWindow(const ParsedTable& axis, const fs::path& axisFile)
+{
+    const auto x = axis.column("x", axisFile), z = axis.column("z", axisFile), ux = axis.column("ux", axisFile), z0 = axis.column("z0", axisFile);
+    double xLow = 1e300, xHigh = -1e300, zLow = 1e300, zHigh = -1e300;
+    for (const auto& row : axis.rows)
+        for (const auto& [px, pz] : {std::pair{row[x], row[z]}, std::pair{row[x] - row[ux], row[z0]}}) {
+            xLow = std::min(xLow, 1e3 * px), xHigh = std::max(xHigh, 1e3 * px);
+            zLow = std::min(zLow, 1e3 * pz), zHigh = std::max(zHigh, 1e3 * pz);
+        }
+    if (axis.rows.empty()) return "";
+    const double height = 1.1 * (zHigh - zLow) + 1.0, width = std::max(1.1 * (xHigh - xLow) + 1.0, 0.75 * height);
+    const double xMid = 0.5 * (xLow + xHigh), zMid = 0.5 * (zLow + zHigh);
+    double step = 1;
+    for (const double candidate : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0})
+        if (width / candidate <= 6) { step = candidate; break; }
+    char text[256];
+    std::snprintf(text, sizeof text, "set xrange [%.6g:%.6g]\nset yrange [%.6g:%.6g]\nset xtics %g\n", xMid - 0.5 * width, xMid + 0.5 * width,
+                  zMid - 0.5 * height, zMid + 0.5 * height, step);
+    return text;
 }
 
 } // namespace
@@ -161,10 +186,13 @@ int main(int argc, char* argv[])
         // The reference axis point is the current one minus its displacement: x - ux against z0.
         const std::string referenceX = join({"(1e3*($", std::to_string(axis.column("x", axisFile) + 1), "-$",
                                              std::to_string(axis.column("ux", axisFile) + 1), "))"});
-        script += join({"set output ", singleQuoted(temporary("fingerShape.png")), "\nset title 'Finger axis at the last time'\n",
-                        "set xlabel 'x [mm]'\nset ylabel 'z [mm]'\nset size ratio -1\n", "plot ", singleQuoted(axisFile), " using ",
-                        column(axis, axisFile, "x", 1e3), ":", column(axis, axisFile, "z", 1e3), " with linespoints pt 7 title 'deformed', '' using ",
-                        referenceX, ":", column(axis, axisFile, "z0", 1e3), " with lines dt 2 title 'reference'\nset size noratio\n"});
+        script += join({"set output ", singleQuoted(temporary("fingerShape.png")), "\nset title 'Finger axis at the last time (true aspect ratio)'\n",
+                        "set xlabel 'x [mm]'\nset ylabel 'z [mm]'\nset size ratio -1\nset key bottom right box opaque\n", shapeWindow(axis, axisFile),
+                        "plot ", singleQuoted(axisFile), " using ", referenceX, ":", column(axis, axisFile, "z0", 1e3),
+                        " with lines lw 3 dt 2 lc rgb 'black' title 'reference axis (before actuation)', '' using ",
+                        column(axis, axisFile, "x", 1e3), ":", column(axis, axisFile, "z", 1e3),
+                        " with linespoints lw 2 pt 7 ps 0.6 lc rgb 'royalblue' title 'deformed axis'\n",
+                        "set size noratio\nset autoscale x\nset autoscale y\nset xtics autofreq\nset key top left nobox noopaque\n"});
         if (haveVolumes) {
             const auto volumes = readTable(volumeFile);
             script += join({"set output ", singleQuoted(temporary("volumeRatio.png")), "\nset title 'Chamber volume ratio J = V_initial / V'\n",

@@ -15,8 +15,8 @@ constexpr std::int64_t kWindowCycles = 1000;
 } // namespace
 
 TimeLoop::TimeLoop(const core::Case& theCase, const coupling::CaseSettings& settings, coupling::CoupledSolver& solver, double startValue, bool hold,
-                   const std::atomic<int>& stopSignal)
-    : case_(theCase), settings_(settings), solver_(solver), stopSignal_(stopSignal), hold_(hold), endTime_(settings.control.endTime),
+                   const std::atomic<int>& stopSignal, TipHistory& history)
+    : case_(theCase), settings_(settings), solver_(solver), stopSignal_(stopSignal), history_(history), hold_(hold), endTime_(settings.control.endTime),
       // The run ends at endTime or, holding for equilibrium, once it is reached after endTime
       // (checked with the health checks), at the latest maxHoldTime later.
       lastTime_(hold ? endTime_ + settings.control.equilibrium.maxHoldTime : endTime_), startTime_(solver.time()), startCycles_(solver.cycles()),
@@ -52,6 +52,7 @@ TimeLoop::Outcome TimeLoop::run()
             if (remaining <= step * (1 + 1e-9)) step = remaining;
             else if (remaining < 2 * step) step = 0.5 * remaining;
             solver_.advanceCycle(step);
+            if (solver_.cycles() % TipHistory::kCycles == 0) history_.record(solver_);
             const auto now = std::chrono::steady_clock::now();
             const bool writeNow = solver_.time() >= nextWrite_ - 1e-9 * steps.fem;
             const bool progressNow = std::chrono::duration<double>(now - lastProgress_).count() >= settings_.control.progressInterval;
@@ -70,12 +71,16 @@ TimeLoop::Outcome TimeLoop::run()
                 if (writeNow || progressNow) printProgress(d, writeNow, now);
             }
             if (writeNow) {
+                history_.record(solver_);
+                history_.write();
                 writeTimeDirectory(case_, solver_);
                 lastWritten_ = solver_.time();
                 std::printf("Wrote time directory %s\n", core::Case::timeName(solver_.time()).c_str());
                 nextWrite_ += settings_.control.writeInterval;
             }
             if (stopSignal_.load()) {
+                history_.record(solver_);
+                history_.write();
                 writeTimeDirectory(case_, solver_);
                 std::printf("\nStopped by signal %d at t = %g s; wrote time directory %s. Restart with -latestTime.\n", stopSignal_.load(), solver_.time(),
                             core::Case::timeName(solver_.time()).c_str());
@@ -83,11 +88,14 @@ TimeLoop::Outcome TimeLoop::run()
             }
         }
     } catch (const std::exception& e) {
+        history_.write();   // up to the last recorded cycle before the failure
         std::fprintf(stderr, "\n--> demFemSolver: SIMULATION FAILED at t = %.6g s (cycle %lld)\n    %s\n    The last good time directory is %s.\n\n",
                      solver_.time(), static_cast<long long>(solver_.cycles()), e.what(),
                      case_.latestTime() ? case_.latestTime()->name.c_str() : "none");
         return Outcome::failed;
     }
+    history_.record(solver_);
+    history_.write();
     if (solver_.time() > lastWritten_) writeTimeDirectory(case_, solver_);
     return Outcome::finished;
 }

@@ -25,6 +25,7 @@
 #include "StartState.hpp"
 #include "TimeDirectories.hpp"
 #include "TimeLoop.hpp"
+#include "TipHistory.hpp"
 #include "core/Application.hpp"
 #include "core/CaseLock.hpp"
 #include "core/RunStart.hpp"
@@ -70,10 +71,12 @@ int main(int argc, char* argv[])
         if (!run.later.empty()) std::printf("Removed the %s (-overwrite)\n\n", run.laterDescription().c_str());
         if (run.start.value == 0) solvers::completeStartDirectory(theCase, mesh);
 
-        // 5. The time loop; a signal writes the state and stops.
+        // 5. The time loop, recording the tip every few steps; a signal writes the state and stops.
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);
-        solvers::TimeLoop loop(theCase, settings, *solver, run.start.value, solvers::holdsForEquilibrium(settings), stopSignal);
+        solvers::TipHistory history(theCase, mesh, run.start.name);
+        history.record(*solver);
+        solvers::TimeLoop loop(theCase, settings, *solver, run.start.value, solvers::holdsForEquilibrium(settings), stopSignal, history);
         switch (loop.run()) {
         case solvers::TimeLoop::Outcome::failed: return 3;
         case solvers::TimeLoop::Outcome::stopped: return 0;

@@ -5,7 +5,9 @@
 //     earliest under postProcessing/tipDisplacement/) and writes, under
 //     postProcessing/plotCase/<startTime>/:
 //       tipTrajectory.png   the tip centre's path, delta_z against delta_x, mm
-//       bendingAngle.png    phi_max and phi_tip against time, deg
+//       bendingAngle.png    phi_board and phi_max against time, deg: over the whole run from
+//                           demFemSolver's tipHistory.dat when there is one, and at the write
+//                           times from tipDisplacement
 //       fingerShape.png     the axis (x, z) at the last time beside the reference, mm
 //       volumeRatio.png     J per chamber against time (when chamberVolume has run)
 //       fingerImage.png     side view (x-z) of the deformed membrane at the case's latest time
@@ -179,10 +181,23 @@ int main(int argc, char* argv[])
                         "set xlabel 'delta_x [mm]'\nset ylabel 'delta_z [mm]'\nset size ratio -1\n", "plot ", singleQuoted(tipFile), " using ",
                         column(tip, tipFile, "delta_x", 1e3), ":", column(tip, tipFile, "delta_z", 1e3),
                         " with linespoints pt 7 title 'tip path'\nset size noratio\n"});
+        // The bending angle over the whole run from the solver's own record (every few steps) when
+        // the case has one, with the write times' values as points.
+        const auto historyFile = results / "demFemSolver" / startTime / "tipHistory.dat";
+        std::string history;
+        if (fs::exists(historyFile)) {
+            const auto h = readTable(historyFile);
+            history = join({singleQuoted(historyFile), " using ", column(h, historyFile, "time"), ":", column(h, historyFile, "phi_board"),
+                            " with lines lw 2 lc rgb 'royalblue' title 'phi_board, over the run (demFemSolver)', ", singleQuoted(historyFile), " using ",
+                            column(h, historyFile, "time"), ":", column(h, historyFile, "phi_max"),
+                            " with lines lw 1 lc rgb 'gray50' title 'phi_max, over the run', "});
+        } else {
+            std::printf("No %s: the bending angle at the write times only\n", historyFile.string().c_str());
+        }
         script += join({"set output ", singleQuoted(temporary("bendingAngle.png")), "\nset title 'Bending angle'\n",
-                        "set xlabel 'time [s]'\nset ylabel 'phi [deg]'\n", "plot ", singleQuoted(tipFile), " using ", column(tip, tipFile, "time"), ":",
-                        column(tip, tipFile, "phi_max"), " with linespoints pt 7 title 'phi_max', '' using ", column(tip, tipFile, "time"), ":",
-                        column(tip, tipFile, "phi_tip"), " with linespoints pt 6 title 'phi_tip'\n"});
+                        "set xlabel 'time [s]'\nset ylabel 'phi [deg]'\n", "plot ", history, singleQuoted(tipFile), " using ", column(tip, tipFile, "time"), ":",
+                        column(tip, tipFile, "phi_board"), " with points pt 7 ps 1.5 lc rgb 'black' title 'phi_board at the write times', '' using ",
+                        column(tip, tipFile, "time"), ":", column(tip, tipFile, "phi_max"), " with points pt 6 lc rgb 'gray30' title 'phi_max at the write times'\n"});
         // The reference axis point is the current one minus its displacement: x - ux against z0.
         const std::string referenceX = join({"(1e3*($", std::to_string(axis.column("x", axisFile) + 1), "-$",
                                              std::to_string(axis.column("ux", axisFile) + 1), "))"});

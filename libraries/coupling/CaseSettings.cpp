@@ -1,5 +1,6 @@
 #include "coupling/CaseSettings.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -142,15 +143,12 @@ MembraneSettings readMembrane(const Dictionary& d, const core::Messages& out)
 ActuationSettings readActuation(const Dictionary& d, const core::Messages& out)
 {
     ActuationSettings a;
-    static const std::vector<std::string> modes{"shrinkage", "expansion", "pneumatic", "vacuum"};
+    const auto modes = namesOf(kActuationModes);
     a.modeName = d.getChoice("actuation", modes);
     for (const auto& other : modes)
         if (other != a.modeName) d.allowUnread(other);
     out.info("Selecting actuation %s\n", a.modeName.c_str());
-    a.mode = a.modeName == "shrinkage" ? ActuationMode::shrinkage
-           : a.modeName == "expansion" ? ActuationMode::expansion
-           : a.modeName == "pneumatic" ? ActuationMode::pneumatic
-                                       : ActuationMode::vacuum;
+    a.mode = std::find_if(kActuationModes.begin(), kActuationModes.end(), [&](const auto& e) { return e.name == a.modeName; })->mode;
     a.actuationTime = d.getPositive("actuationTime");
     const Dictionary& m = d.subDict(a.modeName);
     const auto laws = namesOf(fem::rampLaws());
@@ -190,12 +188,8 @@ ActuationSettings readActuation(const Dictionary& d, const core::Messages& out)
 
 std::string toString(ActuationMode mode)
 {
-    switch (mode) {
-    case ActuationMode::shrinkage: return "shrinkage";
-    case ActuationMode::expansion: return "expansion";
-    case ActuationMode::pneumatic: return "pneumatic";
-    case ActuationMode::vacuum: return "vacuum";
-    }
+    for (const auto& entry : kActuationModes)
+        if (entry.mode == mode) return std::string(entry.name);
     return "?";
 }
 

@@ -5,8 +5,10 @@
 //
 // The quasi-static knobs are all here and all reported in the log: load-time scaling
 // (actuationTime), membrane mass scaling, particle density and stiffness scaling, damping.
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/Case.hpp"
@@ -124,6 +126,18 @@ struct ControlSettings {
 };
 
 enum class ActuationMode { shrinkage, expansion, pneumatic, vacuum };
+
+// The actuation modes by name, one table for the dictionary's choices and the log's names.
+struct ActuationModeEntry {
+    std::string_view name;
+    ActuationMode mode;
+};
+inline constexpr std::array<ActuationModeEntry, 4> kActuationModes{{
+    {"shrinkage", ActuationMode::shrinkage},
+    {"expansion", ActuationMode::expansion},
+    {"pneumatic", ActuationMode::pneumatic},
+    {"vacuum", ActuationMode::vacuum},
+}};
 
 // An external load on the end board after actuation: the second stage of the bending stiffness
 // probe (the paper's N', Eq. 6), ramped from startTime over rampTime and then held.

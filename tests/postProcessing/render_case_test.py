@@ -70,10 +70,10 @@ def write_case(case: Path) -> None:
         (vtk_dir / f"{part}.pvd").write_text(f'<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n{rows}  </Collection>\n</VTKFile>\n')
 
 
-def extent(image: Image.Image, match, rows: int) -> tuple[int, int] | None:
-    """Leftmost and rightmost column of the pixels that match, above the label rows."""
+def extent(image: Image.Image, match, first_row: int) -> tuple[int, int] | None:
+    """Leftmost and rightmost column of the pixels that match, below the label's rows."""
     pixels = image.load()
-    columns = [x for x in range(image.width) for y in range(rows) if match(pixels[x, y])]
+    columns = [x for x in range(image.width) for y in range(first_row, image.height) if match(pixels[x, y])]
     return (min(columns), max(columns)) if columns else None
 
 
@@ -107,7 +107,7 @@ def main(render_case: str, work: str) -> int:
         return 1
     out = case / "postProcessing" / "renderCase" / "0"
     side = [Image.open(out / f"side_{t}.png").convert("RGB") for t in ("0", "0.1")]
-    rows = side[0].height - 40   # the label's rows left out
+    rows = 40   # the label's rows at the top left out (its anti-aliased edges are grey)
     block = extent(side[0], grey, rows)
     disks = [extent(side[0], orange, rows), extent(side[0], blue, rows)]
     moved = extent(side[1], blue, rows)

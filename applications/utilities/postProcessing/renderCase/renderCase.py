@@ -16,6 +16,7 @@ Usage
 import argparse
 import os
 import shutil
+import subprocess
 import sys
 from pathlib import Path
 from xml.etree import ElementTree
@@ -149,10 +150,35 @@ class Scene:
         actor.SetMapper(mapper)
         self.renderer.AddActor(actor)
 
-    def add_board(self, board) -> None:
+    def add_board(self, board, thickness: float, membrane_centre) -> None:
+        """The end board: the tip face (caseToVTK's endBoard) extruded by the board's thickness
+        along its normal, away from the membrane."""
         vtk = self.vtk
         surface = vtk.vtkDataSetSurfaceFilter()
         surface.SetInputData(board)
+        surface.Update()
+        if thickness > 0 and surface.GetOutput().GetNumberOfCells() > 0:
+            normals = vtk.vtkPolyDataNormals()
+            normals.SetInputConnection(surface.GetOutputPort())
+            normals.ComputeCellNormalsOn()
+            normals.ComputePointNormalsOff()
+            normals.Update()
+            cell_normals = normals.GetOutput().GetCellData().GetNormals()
+            n = [sum(cell_normals.GetTuple3(i)[k] for i in range(cell_normals.GetNumberOfTuples())) for k in range(3)]
+            length = sum(v * v for v in n) ** 0.5
+            bounds = surface.GetOutput().GetBounds()
+            centre = [(bounds[2 * k] + bounds[2 * k + 1]) / 2 for k in range(3)]
+            if length > 0:
+                n = [v / length for v in n]
+                if sum((centre[k] - membrane_centre[k]) * n[k] for k in range(3)) < 0:
+                    n = [-v for v in n]
+                extrude = vtk.vtkLinearExtrusionFilter()
+                extrude.SetInputConnection(surface.GetOutputPort())
+                extrude.SetExtrusionTypeToVectorExtrusion()
+                extrude.SetVector(*(thickness * v for v in n))
+                extrude.CappingOn()
+                self.add_surface(extrude, BOARD_COLOUR)
+                return
         self.add_surface(surface, BOARD_COLOUR)
 
     def add_label(self, text: str) -> None:
@@ -160,7 +186,7 @@ class Scene:
         label.SetInput(text)
         label.GetTextProperty().SetColor(0, 0, 0)
         label.GetTextProperty().SetFontSize(18)
-        label.SetPosition(10, 10)
+        label.SetPosition(10, self.window.GetSize()[1] - 30)   # at the top, clear of the finger's free end
         self.renderer.AddViewProp(label)
 
     def camera(self, view: str, bounds: tuple[float, ...]) -> None:
@@ -195,6 +221,20 @@ class Scene:
         writer.SetInputConnection(grab.GetOutputPort())
         writer.Write()
         os.replace(temporary, path)
+
+
+def end_board_thickness(case: Path) -> float:
+    """constant/materialProperties endBoard/thickness through setDict (0 when there is none: the
+    board is then drawn as the tip face alone)."""
+    setdict = shutil.which("setDict")
+    if not setdict or not (case / "constant" / "materialProperties").exists():
+        return 0.0
+    result = subprocess.run([setdict, "-case", str(case), "-dict", "constant/materialProperties", "-entry", "endBoard/thickness", "-quiet"],
+                            capture_output=True, text=True)
+    try:
+        return float(result.stdout.strip()) if result.returncode == 0 else 0.0
+    except ValueError:
+        return 0.0
 
 
 def union_bounds(boxes) -> tuple[float, ...]:
@@ -254,11 +294,14 @@ def main(argv: list[str]) -> int:
                  f"available: {' '.join(f'{t:g}' for t, _ in membranes)}")
         membranes = chosen
 
+    board_thickness = end_board_thickness(case)
     out = case / "postProcessing" / "renderCase" / "0"
     out.mkdir(parents=True, exist_ok=True)
     scene = Scene(vtk, (width, height))
     grids = {t: scene.read(f) for t, f in membranes}
+    # Every time's membrane, and the board's thickness round it, inside one frame.
     bounds = union_bounds([g.GetBounds() for g in grids.values()])
+    bounds = tuple(v + (board_thickness if k % 2 else -board_thickness) for k, v in enumerate(bounds))
     cut_y = (bounds[2] + bounds[3]) / 2
     side_frames = []
     for t, grid in grids.items():
@@ -268,7 +311,8 @@ def main(argv: list[str]) -> int:
             if t in particles:
                 scene.add_particles(scene.read(particles[t]))
             if t in boards:
-                scene.add_board(scene.read(boards[t]))
+                b = grid.GetBounds()
+                scene.add_board(scene.read(boards[t]), board_thickness, [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
             scene.add_label(f"t = {t:g} s   ({'side, along y' if view == 'side' else 'three-quarter'}; cut at y = {1e3 * cut_y:.1f} mm; "
                             "chamber 1 orange, chamber 2 blue)")
             scene.camera(view, bounds)

@@ -88,7 +88,13 @@ TimeLoop::Outcome TimeLoop::run()
             }
         }
     } catch (const std::exception& e) {
-        history_.write();   // up to the last recorded cycle before the failure
+        // The tip's record up to the last recorded cycle; a failure to write it (the disk that
+        // stopped the run may be full) must not hide the run's own failure.
+        try {
+            history_.write();
+        } catch (const std::exception& writeError) {
+            std::fprintf(stderr, "Warning: the tip's record was not written: %s\n", writeError.what());
+        }
         std::fprintf(stderr, "\n--> demFemSolver: SIMULATION FAILED at t = %.6g s (cycle %lld)\n    %s\n    The last good time directory is %s.\n\n",
                      solver_.time(), static_cast<long long>(solver_.cycles()), e.what(),
                      case_.latestTime() ? case_.latestTime()->name.c_str() : "none");

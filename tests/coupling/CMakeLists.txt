@@ -21,3 +21,9 @@ gtest_discover_tests(selfContactTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_D
 add_executable(equilibriumTests EquilibriumTest.cpp)
 target_link_libraries(equilibriumTests PRIVATE softgrain::coupling GTest::gtest_main)
 gtest_discover_tests(equilibriumTests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+# The coupled solver's thread-count independence (controlDict `deterministic yes`): the shortened
+# default case on 2 threads and on 1, every time directory's files compared byte for byte.
+add_test(NAME coupling.threadCountIndependence
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/thread_count_independence.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/threadCountIndependence)
+set_tests_properties(coupling.threadCountIndependence PROPERTIES TIMEOUT 300 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")

@@ -2,6 +2,13 @@
 //  - Free shrinkage: an unconstrained block with eps = -0.3 (the paper's final shrinkage) shrinks
 //    to 0.7 of its size in every direction with zero stress (F_theta is stress-free by definition).
 //    Reference: exact; tolerance 1e-8 relative.
+//  - Free shrinkage and expansion in every formulation and material, of a free block turned by
+//    60 deg about an oblique axis before the eigenstrain ramps: x = R (1 + eps) X stays stress-free.
+//    Measured shape error up to 8e-13 of the length (one-point, its hourglass frame), 4e-15 for the
+//    others, strain energy below 1.1e-17 J; tolerances 1e-11 and 1e-15 J.
+//    Catches an eigenstrain applied additively (Fe = F - eps I is stress-free only while R = I) or
+//    in the reference frame, and a formulation that drops it (F-bar's volumetric part, the
+//    2x2x2 points).
 //  - Bilayer strip: equal layers (same E, thickness h/2 each), mismatch eigenstrain d_eps in the
 //    lower layer. Timoshenko (1925) bimetal curvature for m = h1/h2 = 1, n = E1/E2 = 1:
 //    kappa = 6 d_eps (1+m)^2 / (h (3 (1+m)^2 + (1 + m n)(m^2 + 1/(m n)))) = 3 d_eps / (2 h).
@@ -32,6 +39,58 @@ TEST(Eigenstrain, FreeShrinkageIsStressFree)
     // The eigenstrain did work on the way and it was dissipated: the account still balances.
     EXPECT_LT(solver.energy().relativeBalanceError(), 0.01);
 }
+
+struct FreeEigenstrainCase {
+    Formulation formulation;
+    bool neoHookean;
+    double strain;
+};
+
+class RotatedFreeEigenstrain : public ::testing::TestWithParam<FreeEigenstrainCase> {};
+
+TEST_P(RotatedFreeEigenstrain, StaysStressFree)
+{
+    const auto [formulation, neoHookean, strain] = GetParam();
+    const mesh::HexMesh block = mesh::boxMesh({0, 0, 0}, {0.02, 0.01, 0.01}, {4, 2, 2});
+    SolverOptions options;
+    options.formulation = formulation;
+    options.adaptiveDamping = true;
+    const Material material = neoHookean ? Material(NeoHookean::fromShearAndPoisson(4.81e4, 0.48))
+                                         : Material(StVenantKirchhoff::fromYoungAndPoisson(1.4e5, 0.3));
+    ExplicitSolver solver(block, material, options);
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    SolverState state = solver.saveState();
+    for (std::size_t n = 0; n < block.nodes.size(); ++n) state.position.set(n, turn * block.nodes[n]);
+    solver.restoreState(state);
+    std::vector<std::int32_t> all(block.hexes.size());
+    for (std::size_t e = 0; e < all.size(); ++e) all[e] = std::int32_t(e);
+    solver.addEigenstrain(all, {paperShrinkage(0.05).shape, strain, 0.0, 0.05});
+    while (solver.time() < 0.2) solver.step(solver.stableTimeStep());
+    // Free: the block may drift and turn as a whole; compare shapes about node 0.
+    const Eigen::Vector3d origin = solver.positions()[0];
+    double largest = 0;
+    for (std::size_t n = 0; n < block.nodes.size(); ++n)
+        largest = std::max(largest, (solver.positions()[n] - origin - (1 + strain) * turn * block.nodes[n]).norm());
+    std::cout << nameOf(formulation) << (neoHookean ? " neo-Hookean" : " St Venant-Kirchhoff") << " eps " << strain
+              << ": shape error " << largest / 0.02 << " of the length, strain energy " << solver.energy().internal << " J\n";
+    EXPECT_LT(largest, 1e-11 * 0.02);
+    EXPECT_LT(std::abs(solver.energy().internal), 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryFormulation, RotatedFreeEigenstrain,
+                         ::testing::Values(FreeEigenstrainCase{Formulation::onePointHourglass, true, -0.3},
+                                           FreeEigenstrainCase{Formulation::onePointHourglass, true, 0.3},
+                                           FreeEigenstrainCase{Formulation::fBar, true, -0.3},
+                                           FreeEigenstrainCase{Formulation::fBar, true, 0.3},
+                                           FreeEigenstrainCase{Formulation::fullIntegration, true, -0.3},
+                                           FreeEigenstrainCase{Formulation::fullIntegration, true, 0.3},
+                                           FreeEigenstrainCase{Formulation::onePointHourglass, false, -0.3},
+                                           FreeEigenstrainCase{Formulation::fBar, false, 0.3},
+                                           FreeEigenstrainCase{Formulation::fullIntegration, false, -0.3}),
+                         [](const ::testing::TestParamInfo<FreeEigenstrainCase>& info) {
+                             return std::string(nameOf(info.param.formulation)) + (info.param.neoHookean ? "NeoHookean" : "StVenantKirchhoff")
+                                    + (info.param.strain < 0 ? "Shrunk" : "Expanded");
+                         });
 
 struct Strip {
     static constexpr double length = 0.2, height = 0.01, depth = 0.01;

@@ -3,6 +3,18 @@
 //    other three, acting on the current area. Exact: sigma = -p I, so K (J - 1) = -p and every
 //    stretch is J^(1/3) (a dead load on the reference area would give K (J-1) J^(2/3) = -p instead).
 //    Tolerance 1e-6 relative on the stretch.
+//  - Follower pressure on a closed surface that turns: a free cube spinning about an oblique axis
+//    (86 deg in the run) under a pressure on all six faces. Exact: the pressure on a closed surface
+//    has no net force and, on the flat faces of a cube, no net moment, in any orientation. So the
+//    momentum keeps its start value to round-off (measured 6e-17 of one face's impulse; tolerance
+//    1e-15), and so does the discrete angular momentum sum m x_(n+1) x v_(n+1/2) of central
+//    differences, up to two measured effects: the vibrating faces warp a little, where a quarter
+//    of the area vector per node is not moment-exact (measured 6e-9 of the spin's angular momentum
+//    with full integration, 2e-8 with F-bar; tolerance 1e-7), and the one-point element's
+//    co-rotational hourglass frame, two iterations per step, lags the spin (1.2e-7 even without
+//    pressure, 1.3e-7 with; tolerance 5e-7). Catches a pressure that does not follow its face: with
+//    the area vectors frozen at the reference the angular momentum changes by 80 times its value.
+//    Also a face whose force has the wrong sign or area (a net force).
 //  - Rigid end board: a cantilever (L/h = 20, 40 x 2 x 1) whose tip face is tied to a light rigid
 //    body, loaded through the tied nodes. Euler-Bernoulli: tip slope P L^2 / (2 E I) and deflection
 //    P L^3 / (3 E I); the body's rotation and centre must match within 2%.
@@ -38,6 +50,61 @@ TEST(FollowerPressure, HydrostaticCompressionOfNeoHookeanCube)
     const auto corner = cube.nodesOf("xmax");
     for (auto n : corner) EXPECT_NEAR(solver.positions()[n].x(), stretch * side, 1e-6 * side);
     std::cout << "follower pressure: stretch " << solver.positions()[corner.back()].x() / side << " exact " << stretch << "\n";
+}
+
+void spinUnderClosedSurfacePressure(Formulation formulation, double angularTolerance)
+{
+    const double side = 0.01, spin = 30.0, pressure = 2e4;   // rad/s; 0.05 s turn 1.5 rad
+    const mesh::HexMesh cube = mesh::boxMesh({0, 0, 0}, {side, side, side}, {3, 3, 3});
+    SolverOptions options;
+    options.formulation = formulation;
+    ExplicitSolver solver(cube, NeoHookean::fromShearAndPoisson(4.81e4, 0.45), options);
+    for (const char* face : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
+        solver.addFollowerPressure(face, [pressure](double t) { return pressure * std::min(1.0, t / 0.02); });
+    // A rigid spin about the cube's centre.
+    const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 3).normalized(), centre = Eigen::Vector3d::Constant(side / 2);
+    SolverState state = solver.saveState();
+    for (std::size_t n = 0; n < cube.nodes.size(); ++n) state.velocity.set(n, spin * axis.cross(cube.nodes[n] - centre));
+    solver.restoreState(state);
+    const auto mass = solver.nodalMasses();
+    auto momenta = [&] {
+        Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
+        for (std::size_t n = 0; n < mass.size(); ++n) {
+            linear += mass[n] * solver.velocities()[n];
+            angular += mass[n] * (solver.positions()[n] - centre).cross(solver.velocities()[n]);
+        }
+        return std::pair{linear, angular};
+    };
+    const double dt = 0.5 * solver.stableTimeStep();
+    solver.step(dt);
+    const auto [linear0, angular0] = momenta();
+    double largestLinear = 0, largestAngular = 0;
+    while (solver.time() < 0.05) {
+        solver.step(dt);
+        const auto [linear, angular] = momenta();
+        largestLinear = std::max(largestLinear, (linear - linear0).norm());
+        largestAngular = std::max(largestAngular, (angular - angular0).norm());
+    }
+    // Scales: the momentum the pressure on one face would give the cube in the run, and the start
+    // angular momentum.
+    const double impulse = pressure * side * side * solver.time();
+    const Eigen::Vector3d turned = solver.positions()[cube.nodesOf("xmax").front()] - solver.positions()[cube.nodesOf("xmin").front()];
+    std::cout << "closed-surface pressure (" << nameOf(formulation) << "): momentum change " << largestLinear / impulse
+              << " of one face's impulse, angular momentum change " << largestAngular / angular0.norm() << " of its value; x edge turned "
+              << std::acos(turned.normalized().x()) * 180 / M_PI << " deg\n";
+    EXPECT_GT(std::acos(turned.normalized().x()), 0.5);   // the faces did turn
+    EXPECT_LT(largestLinear, 1e-15 * impulse);
+    EXPECT_LT(largestAngular, angularTolerance * angular0.norm());
+}
+
+TEST(FollowerPressure, SpinningCubeUnderClosedSurfacePressureKeepsItsMomentaOnePoint)
+{
+    spinUnderClosedSurfacePressure(Formulation::onePointHourglass, 5e-7);
+}
+TEST(FollowerPressure, SpinningCubeUnderClosedSurfacePressureKeepsItsMomentaFBar) { spinUnderClosedSurfacePressure(Formulation::fBar, 1e-7); }
+TEST(FollowerPressure, SpinningCubeUnderClosedSurfacePressureKeepsItsMomentaFullIntegration)
+{
+    spinUnderClosedSurfacePressure(Formulation::fullIntegration, 1e-7);
 }
 
 TEST(RigidBody, TiedEndBoardFollowsEulerBernoulliTip)

@@ -1,10 +1,16 @@
 // Cantilever beams under a dead tip load, quasi-static by kinetic damping.
 //  - Small deflection: Euler-Bernoulli, delta = P L^3 / (3 E I); L/h = 20 so that shear adds only
-//    ~0.3% (Timoshenko). Tolerance 2% on a 40 x 2 x 1 mesh (issue 4).
+//    ~0.3% (Timoshenko). Measured -0.32 % on a 40 x 2 x 1 mesh; tolerance 1 %.
 //  - Large deflection: the elastica of Bisshopp & Drucker (1945), computed here by shooting on the
 //    elastica ODE  theta'' = -alpha cos(theta), theta(0) = 0, theta'(1) = 0, alpha = P L^2 / (E I),
 //    s in [0, 1] (RK4, 4000 steps, bisection on theta'(0)); tip deflections
-//    delta_v / L = int sin(theta) ds, delta_h / L = 1 - int cos(theta) ds. Tolerance 2% on each.
+//    delta_v / L = int sin(theta) ds, delta_h / L = 1 - int cos(theta) ds. Measured errors at
+//    alpha = 1 ... 10 up to 0.26 % (vertical) and 0.47 % (horizontal); tolerance 1 % on each.
+//  - The end board at large rotation: the same beam with a light rigid board tied to its tip face
+//    (as the finger's end board), loaded through the board's nodes at alpha = 1 and 2; the board's
+//    rotation must be the elastica's tip slope theta(1) (26.4 and 44.8 deg; measured -0.27 % and
+//    -0.20 %, tolerance 1 %) and the tip face's deflection the elastica's (-0.26 %, -0.16 %). Catches a rigid body whose rotation is updated to first order only (a drift that grows
+//    with the angle) or whose tied nodes do not follow its rotation.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -16,6 +22,7 @@ namespace {
 
 struct ElasticaTip {
     double vertical, horizontal;   // divided by L
+    double slope = 0;              // theta(1), rad
 };
 
 // Integrates theta'' = -alpha cos(theta) from the clamp with slope rate kappa0; returns theta'(1)
@@ -43,7 +50,7 @@ ElasticaShot shootElastica(double alpha, double kappa0)
         const auto k4 = rhs(add(s, k3, h));
         for (int j = 0; j < 4; ++j) s[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     }
-    return {s[1], {s[3], 1.0 - s[2]}};
+    return {s[1], {s[3], 1.0 - s[2], s[0]}};
 }
 
 ElasticaTip elasticaTip(double alpha)
@@ -110,7 +117,7 @@ TEST(Cantilever, SmallDeflectionAgainstEulerBernoulli)
     const double measured = -relaxedTipDisplacement(solver, beam, 400000).y();
     std::cout << "small deflection: measured " << measured << " Euler-Bernoulli " << expected << " error " << measured / expected - 1 << "\n";
     RecordProperty("relativeError", std::to_string(measured / expected - 1));
-    EXPECT_NEAR(measured, expected, 0.02 * expected);
+    EXPECT_NEAR(measured, expected, 0.01 * expected);
 }
 
 TEST(Cantilever, LargeDeflectionAgainstElastica)
@@ -128,8 +135,37 @@ TEST(Cantilever, LargeDeflectionAgainstElastica)
         std::cout << "alpha " << target << ": vertical " << -tip.y() << " vs " << expected.vertical << " ("
                   << -tip.y() / expected.vertical - 1 << "), horizontal " << -tip.x() << " vs " << expected.horizontal << " ("
                   << -tip.x() / expected.horizontal - 1 << ")\n";
-        EXPECT_NEAR(-tip.y(), expected.vertical, 0.02 * expected.vertical) << "alpha " << target;
-        EXPECT_NEAR(-tip.x(), expected.horizontal, 0.02 * expected.horizontal) << "alpha " << target;
+        EXPECT_NEAR(-tip.y(), expected.vertical, 0.01 * expected.vertical) << "alpha " << target;
+        EXPECT_NEAR(-tip.x(), expected.horizontal, 0.01 * expected.horizontal) << "alpha " << target;
+    }
+}
+
+TEST(Cantilever, TiedEndBoardTurnsWithTheElasticaTip)
+{
+    const CantileverModel beam({40, 2, 1});
+    ExplicitSolver solver = makeCantilever(beam, Formulation::onePointHourglass,
+                                           StVenantKirchhoff::fromYoungAndPoisson(beam.young, beam.poisson));
+    const auto tip = beam.mesh.nodesOf("xmax");
+    // A board 1 mm thick beyond the tip face, of the beam's density: light against the beam.
+    const std::size_t board = solver.tieRigidBody(
+        tip, RigidBodyProperties::box(1000.0, {0.001, beam.height, beam.depth}, {beam.length + 0.0005, beam.height / 2, beam.depth / 2}));
+    double alpha = 0;
+    const double toLoad = beam.bendingStiffness() / (beam.length * beam.length);
+    solver.addPointLoad(tip, {0, -toLoad / double(tip.size()), 0}, [&alpha](double) { return alpha; });
+    for (double target : {1.0, 2.0}) {
+        alpha = target;
+        const Eigen::Vector3d displacement = relaxedTipDisplacement(solver, beam, 600000);
+        const Eigen::Matrix3d& rotation = solver.rigidBody(board).rotation;
+        const double turned = -std::atan2(rotation(1, 0), rotation(0, 0));
+        const ElasticaTip expected = elasticaTip(target);
+        // The rotation is a rotation about z: its other entries stay those of one.
+        EXPECT_NEAR(rotation(2, 2), 1.0, 1e-12);
+        EXPECT_NEAR((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+        std::cout << "end board at alpha " << target << ": turned " << turned * 180 / M_PI << " deg vs elastica "
+                  << expected.slope * 180 / M_PI << " (" << turned / expected.slope - 1 << "), tip vertical " << -displacement.y()
+                  << " vs " << expected.vertical << " (" << -displacement.y() / expected.vertical - 1 << ")\n";
+        EXPECT_NEAR(turned, expected.slope, 0.01 * expected.slope) << "alpha " << target;
+        EXPECT_NEAR(-displacement.y(), expected.vertical, 0.01 * expected.vertical) << "alpha " << target;
     }
 }
 

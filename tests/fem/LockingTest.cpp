@@ -63,6 +63,13 @@ TEST(Locking, PoissonSweepPerFormulation)
     EXPECT_NEAR(onePoint.at(0.499), onePoint.at(0.3), 0.01 * onePoint.at(0.3));
     EXPECT_NEAR(fBar.at(0.499), fBar.at(0.3), 0.05 * fBar.at(0.3));
     EXPECT_LT(full.at(0.499), 0.7 * full.at(0.3));
+    // Against Timoshenko itself, not only across nu (an element uniformly too soft or too stiff
+    // keeps its ratios): measured one-point 0.990-0.994, F-bar 0.946-0.976 on this 10 x 2 x 1
+    // mesh; tolerances 1.5 % and 7 %.
+    for (double nu : poissons) {
+        EXPECT_NEAR(onePoint.at(nu), 1.0, 0.015) << "nu " << nu;
+        EXPECT_NEAR(fBar.at(nu), 1.0, 0.07) << "nu " << nu;
+    }
 }
 
 } // namespace

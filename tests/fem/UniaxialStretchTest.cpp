@@ -1,6 +1,9 @@
 // Uniaxial stretch of a cube to twice its length against the analytic stress-stretch curve.
 // Reference: homogeneous uniaxial stress, lateral stretch from the traction-free condition solved
-// by bisection below; nominal stress P11 = tau11 / lambda. Tolerance 0.5% on P11 (issue 4).
+// by bisection below; nominal stress P11 = tau11 / lambda. The deformation is homogeneous, so every
+// formulation solves it exactly: measured errors up to 2e-11 (the hold's residual motion at the
+// first stretch), 1e-14 after; tolerance 1e-9 on P11 and on the lateral stretch. The bulk modulus
+// the reference uses is checked against K = 2 mu (1 + nu) / (3 (1 - 2 nu)) by hand.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -86,8 +89,8 @@ void runUniaxial(const Material& material, Formulation formulation, Tau&& tau)
         const double expected = tau(target, t).axial / target;
         const double lateral = 1 + testing::meanDisplacement(solver, lateralFace).y() / side;
         std::cout << "stretch " << target << " P11 " << nominalStress << " expected " << expected << " error " << nominalStress / expected - 1 << " lateral " << lateral / t - 1 << "\n";
-        EXPECT_NEAR(nominalStress, expected, 0.005 * std::abs(expected)) << "stretch " << target;
-        EXPECT_NEAR(lateral, t, 0.005 * t) << "stretch " << target;
+        EXPECT_NEAR(nominalStress, expected, 1e-9 * std::abs(expected)) << "stretch " << target;
+        EXPECT_NEAR(lateral, t, 1e-9 * t) << "stretch " << target;
         ::testing::Test::RecordProperty("relativeErrorAtStretch" + std::to_string(int(target * 100)), std::to_string(nominalStress / expected - 1));
     }
 }
@@ -97,6 +100,7 @@ const StVenantKirchhoff kLinear = StVenantKirchhoff::fromYoungAndPoisson(1.4e5, 
 
 TEST(UniaxialStretch, NeoHookeanOnePointToTwiceLength)
 {
+    EXPECT_NEAR(kMembrane.bulkModulus, 2 * 4.81e4 * 1.48 / (3 * (1 - 2 * 0.48)), 1e-9 * kMembrane.bulkModulus);
     runUniaxial(kMembrane, Formulation::onePointHourglass, [](double l, double t) { return neoHookeanTau(kMembrane, l, t); });
 }
 TEST(UniaxialStretch, NeoHookeanFBarToTwiceLength)
@@ -105,6 +109,8 @@ TEST(UniaxialStretch, NeoHookeanFBarToTwiceLength)
 }
 TEST(UniaxialStretch, StVenantKirchhoffOnePointToTwiceLength)
 {
+    EXPECT_NEAR(kLinear.lameLambda, 1.4e5 * 0.3 / (1.3 * 0.4), 1e-9 * kLinear.lameLambda);
+    EXPECT_NEAR(kLinear.shearModulus, 1.4e5 / 2.6, 1e-9 * kLinear.shearModulus);
     runUniaxial(kLinear, Formulation::onePointHourglass, [](double l, double t) { return stVenantTau(kLinear, l, t); });
 }
 

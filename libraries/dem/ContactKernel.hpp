@@ -58,8 +58,10 @@ inline void rotateIntoTangentPlane(Vec3& shear, const Vec3& normal)
 template <class Damping, class Tangential, class Rolling>
 [[nodiscard]] inline ContactResponse hertzMindlin(const Damping& damping, const Tangential& tangential,
                                                   const Rolling& rolling, const PairElasticity& elasticity,
-                                                  const ContactPoint& c, Vec3& shear, double dt)
+                                                  const ContactPoint& c, Vec3& shear, double springStep)
 {
+    // springStep: the time the tangential spring advances over, the step's dt in a step's force
+    // pass and 0 in an evaluation outside a step (DemSimulation::computeForces).
     ContactResponse r;
     const double contactRadius = std::sqrt(c.effectiveRadius * c.overlap); // a = sqrt(R* delta)
     const double normalStiffness = 2.0 * elasticity.effectiveModulus * contactRadius; // S_n
@@ -73,7 +75,7 @@ template <class Damping, class Tangential, class Rolling>
         const double tangentialStiffness = 8.0 * elasticity.effectiveShearModulus * contactRadius; // S_t
         const Vec3 tangentialVelocity = c.relativeVelocity - normalVelocity * c.normal;
         rotateIntoTangentPlane(shear, c.normal);
-        shear += dt * tangentialVelocity;
+        shear += springStep * tangentialVelocity;
         Vec3 elasticTangential = -tangentialStiffness * shear;
         const double coulombLimit = tangential.friction * std::abs(r.normalForce);
         const double elasticTangential2 = squaredNorm(elasticTangential);
@@ -93,7 +95,7 @@ template <class Damping, class Tangential, class Rolling>
     } else {
         (void)tangential;
         (void)shear;
-        (void)dt;
+        (void)springStep;
     }
 
     if constexpr (std::is_same_v<Rolling, ConstantTorqueRolling>) {

@@ -82,6 +82,12 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
     }
     updateContactSearch(particlesBeyondSkin);
     const double dt = settings_.timeStep;
+    // The tangential springs advance by v_t dt only in a step's force pass: an evaluation
+    // outside a step (computeForces: the forces of a state, before the first kick) reads them.
+    // Advancing them there too loaded every spring touched at the start by one step more than
+    // the motion had, and each further call by one more (LAMMPS' setup pass likewise leaves
+    // the shear history alone).
+    const double springStep = halfKickAfterwards ? dt : 0.0;
     const auto rowStart = neighbours_.rowStart();
     const auto partner = neighbours_.partner();
     const auto history = neighbours_.contactHistory();
@@ -97,7 +103,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
     const double drag = velocityDrag_ > 0.0 ? std::exp(-velocityDrag_ * dt) : 1.0;
 
     withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
-        const PairContact pairContact(sweep_, elasticity_, damping, tangential, rolling, dt);
+        const PairContact pairContact(sweep_, elasticity_, damping, tangential, rolling, springStep);
 
         // Wall contacts of particle a (index i), added to its force and torque.
         const auto wallContacts = [&](std::size_t i, const RowParticle& a, Vec3& force, Vec3& torque,
@@ -118,7 +124,7 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
                 c.effectiveRadius = a.radius;
                 c.effectiveMass = a.mass / (1.0 + a.mass * wallMobility);
                 const ContactResponse response =
-                    hertzMindlin(damping, tangential, rolling, elasticity_(a.material, wallMaterial), c, shear, dt);
+                    hertzMindlin(damping, tangential, rolling, elasticity_(a.material, wallMaterial), c, shear, springStep);
                 force += response.force;
                 torque += -arm * cross(normal, response.tangentialForce) + response.rollingTorque;
                 return response.force;

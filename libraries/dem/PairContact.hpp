@@ -62,9 +62,9 @@ template <class Damping, class Tangential, class Rolling>
 class PairContact {
 public:
     PairContact(const SweepParticles& p, const PairElasticityTable& elasticity, const Damping& damping,
-                const Tangential& tangential, const Rolling& rolling, double dt)
+                const Tangential& tangential, const Rolling& rolling, double springStep)
         : position_(p.position.data()), motion_(p.motion.data()), elasticity_(elasticity), damping_(damping),
-          tangential_(tangential), rolling_(rolling), dt_(dt)
+          tangential_(tangential), rolling_(rolling), springStep_(springStep)
     {
     }
 
@@ -109,7 +109,7 @@ public:
         c.effectiveRadius = a.radius * radiusJ * massSum * inverseSums;
         c.effectiveMass = a.mass * m.mass * radiusSum * inverseSums;
         const ContactResponse r =
-            hertzMindlin(damping_, tangential_, rolling_, elasticity_(a.material, m.material), c, shear, dt_);
+            hertzMindlin(damping_, tangential_, rolling_, elasticity_(a.material, m.material), c, shear, springStep_);
         out.force = r.force;
         const Vec3 normalCrossTangential = cross(c.normal, r.tangentialForce);
         out.torqueFirst = -armI * normalCrossTangential + r.rollingTorque;
@@ -124,7 +124,7 @@ private:
     Damping damping_;
     Tangential tangential_;
     Rolling rolling_;
-    double dt_;
+    double springStep_;   // hertzMindlin's: dt in a step, 0 outside one
 };
 
 } // namespace softgrain::dem

@@ -1,13 +1,13 @@
 # Tests of the case tools (scripts and small applications) run as a user would.
 add_test(NAME caseSweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/caseSweep_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/caseSweep)
-set_tests_properties(caseSweep PROPERTIES TIMEOUT 300)
+set_tests_properties(caseSweep PROPERTIES TIMEOUT 300 LABELS "reliability;slow")
 set_tests_properties(caseSweep PROPERTIES ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
 # packParticles on a small finger: counts, solid fraction, overlaps from 0/particles; refusals.
 add_test(NAME packParticles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packParticles_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/packParticles)
-set_tests_properties(packParticles PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+set_tests_properties(packParticles PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")
 # A stiff wall contact law cuts the coupling step (demFemSolver), on the shortened default finger.
 add_test(NAME wallContactStep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wallContactStep_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wallContactStep)
-set_tests_properties(wallContactStep PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+set_tests_properties(wallContactStep PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")
 # demFemSolver's equilibrium report: a run stopped during the actuation ramp is not in equilibrium.
 add_test(NAME equilibriumReport COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/equilibriumReport_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/equilibriumReport)
-set_tests_properties(equilibriumReport PROPERTIES TIMEOUT 300 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+set_tests_properties(equilibriumReport PROPERTIES TIMEOUT 300 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")

@@ -6,6 +6,7 @@
 #include "core/ArgList.hpp"
 #include "core/Case.hpp"
 #include "core/InputError.hpp"
+#include "ScratchDirectory.hpp"
 
 using namespace softgrain::core;
 
@@ -16,9 +17,7 @@ protected:
     void SetUp() override
     {
         // One folder per test: ctest runs the tests of this fixture in parallel processes.
-        root = std::filesystem::temp_directory_path() /
-               (std::string("softgrainCaseTest_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::remove_all(root);
+        root = softgrain::testSupport::scratchDirectory(std::string("caseTest_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         for (const char* t : {"0", "0.5", "1", "10", "constant", "system", ".0.7.writing-1"})
             std::filesystem::create_directories(root / t);
     }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/Dictionary.hpp"
+#include "ScratchDirectory.hpp"
 
 using softgrain::core::Dictionary;
 using softgrain::core::InputError;
@@ -162,9 +163,7 @@ protected:
     void SetUp() override
     {
         // One folder per test: ctest runs the tests of this fixture in parallel processes.
-        dir = std::filesystem::temp_directory_path() /
-              (std::string("softgrainInclude_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(dir);
+        dir = softgrain::testSupport::scratchDirectory(std::string("include_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     }
     void TearDown() override { std::filesystem::remove_all(dir); }
     void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }

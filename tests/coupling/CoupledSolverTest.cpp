@@ -13,6 +13,7 @@
 #include "mesh/MshReader.hpp"
 #include "coupling/DemStateFile.hpp"
 #include "coupling/FemStateFile.hpp"
+#include "ScratchDirectory.hpp"
 
 using namespace softgrain;
 
@@ -30,8 +31,7 @@ coupling::CaseSettings baseSettings(double restitution, double friction, double 
 
 mesh::HexMesh gripperMesh(const std::string& name, const std::string& dictText)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("softgrainCoupling_" + name);
-    std::filesystem::remove_all(dir);
+    const auto dir = softgrain::testSupport::scratchDirectory("coupling_" + name);
     std::filesystem::create_directories(dir / "system");
     std::ofstream(dir / "system" / "gripperMeshDict") << "FoamFile { object gripperMeshDict; }\n" << dictText;
     const std::string command = std::string(GRIPPER_MESH_EXE) + " -case " + dir.string() + " > " + (dir / "log").string() + " 2>&1";
@@ -67,6 +67,20 @@ Eigen::Vector3d totalMomentum(const coupling::CoupledSolver& solver)
     return p;
 }
 
+// The closed box's particles: a lattice filling its cavity, thrown at about 1 m/s along x with a
+// random spread of 0.5 m/s in every direction (seeded: the same throw every run).
+dem::ParticleData particlesThrownAtTheBoxWalls()
+{
+    dem::ParticleData particles;
+    mesh::GripperGeometry g;
+    g.variant = mesh::ChamberVariant::singleChamber; g.L = 0.04; g.b = 0.03; g.a1 = 0.012; g.a2 = 0.012;
+    fillBox(particles, g.cavities()[0], 0.002, 1, 0.0015);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> speed(-0.5, 0.5);
+    for (std::size_t i = 0; i < particles.size(); ++i) particles.setVelocity(i, {1.0 + speed(random), speed(random), speed(random)});
+    return particles;
+}
+
 // A closed membrane box (the single-chamber finger, nothing fixed, no end board), particles
 // thrown at its walls, no damping, no gravity. Reference: Newton's third law through the load
 // transfer; tolerance 1e-10 of the initial momentum.
@@ -75,13 +89,7 @@ TEST(CoupledSolver, ClosedBoxConservesLinearMomentum)
     const auto mesh = gripperMesh("box", "variant singleChamber; L 0.04; b 0.03; a1 0.012; a2 0.012; elementSize 0.004;\n");
     auto s = baseSettings(1.0, 0.5, -0.02, 0.01);
     s.boundary = {"", "", {"chamber1"}};
-    dem::ParticleData particles;
-    mesh::GripperGeometry g;
-    g.variant = mesh::ChamberVariant::singleChamber; g.L = 0.04; g.b = 0.03; g.a1 = 0.012; g.a2 = 0.012;
-    fillBox(particles, g.cavities()[0], 0.002, 1, 0.0015);
-    std::mt19937 random(7);
-    std::uniform_real_distribution<double> speed(-0.5, 0.5);
-    for (std::size_t i = 0; i < particles.size(); ++i) particles.setVelocity(i, {1.0 + speed(random), speed(random), speed(random)});
+    const dem::ParticleData particles = particlesThrownAtTheBoxWalls();
     ASSERT_GT(particles.size(), 20u);
 
     coupling::CoupledSolver solver(s, mesh, particles);
@@ -101,6 +109,45 @@ TEST(CoupledSolver, ClosedBoxConservesLinearMomentum)
     EXPECT_LT(drift, 1e-10);
     // The particles did reach the walls: the membrane moved.
     EXPECT_GT(solver.fem().energy().kinetic, 0.0);
+}
+
+// The same closed box with every dissipation off: frictionless Hertz contact with restitution 1,
+// no damping, no eigenstrain, the default wall contact (100 x the membrane's modulus). Reference:
+// the total energy (particles' kinetic, membrane's kinetic and internal, contact elastic) keeps
+// its initial value up to the integrators' O(dt^2) error.
+// Measured over 8 ms of particles thrown at the walls: the energy GROWS, by 0.49 % at the default
+// wall, 1.0 % at x10 and 1.7 % at the membrane's own modulus, in jumps at impacts where a
+// particle's wall contacts change between 2, 3 and 4 (a dimple or the cavity's corners: the
+// features kept as one physical contact change; TriangulatedWall.hpp). It is not the time
+// integration nor the staggering: to 4 ms at x1 the gain is 0.996 % at the DEM step's default
+// (0.2 of the Rayleigh step), 0.998 % at a quarter of it, 0.993 % with one DEM step per membrane
+// step. Tolerance 1 %, twice the measured gain: it keeps the gain from growing unseen; a
+// conservative contact with a deforming triangulated wall is left to an issue (docs/model.md).
+TEST(CoupledSolver, ClosedBoxWithoutDissipationGainsLessThanOnePercentOfItsEnergy)
+{
+    const auto mesh = gripperMesh("energyBox", "variant singleChamber; L 0.04; b 0.03; a1 0.012; a2 0.012; elementSize 0.004;\n");
+    auto s = baseSettings(1.0, 0.0, 0.0, 0.01);
+    s.boundary = {"", "", {"chamber1"}};
+    s.membrane.contactYoungsModulus *= 100;   // the default wall (CaseSettings: modulusFactor 100)
+    const dem::ParticleData particles = particlesThrownAtTheBoxWalls();
+
+    coupling::CoupledSolver solver(s, mesh, particles);
+    auto total = [&] {
+        const auto d = solver.diagnostics();
+        return d.demKinetic + d.femKinetic + d.femInternal + d.contactElastic;
+    };
+    const double initial = total();
+    double largestChange = 0, membraneShare = 0;
+    while (solver.time() < 0.008) {
+        solver.advanceCycle();
+        largestChange = std::max(largestChange, std::abs(total() - initial) / initial);
+        const auto d = solver.diagnostics();
+        membraneShare = std::max(membraneShare, (d.femKinetic + d.femInternal) / initial);
+    }
+    std::printf("closed box without dissipation: largest energy change %.3e of the initial %.4e J to t = %.4g s; the membrane held up "
+                "to %.3f of it\n", largestChange, initial, solver.time(), membraneShare);
+    EXPECT_GT(membraneShare, 0.1);   // the particles did load the membrane
+    EXPECT_LT(largestChange, 0.01);
 }
 
 // A sphere dropped on a very stiff (steel) membrane plate rebounds as from a rigid wall.
@@ -306,8 +353,7 @@ TEST(CoupledSolver, RestartFromFilesContinuesBitForBit)
     dem::ParticleData particles;
     // Touching lattices (a small initial overlap): pair and wall springs from the first step.
     for (int chamber = 0; chamber < 2; ++chamber) fillBox(particles, g.cavities()[chamber], 0.002, chamber + 1, -2e-5);
-    const auto dir = std::filesystem::temp_directory_path() / "softgrainRestartState";
-    std::filesystem::create_directories(dir);
+    const auto dir = softgrain::testSupport::scratchDirectory("restartState");
 
     coupling::CoupledSolver first(s, mesh, particles);
     for (int cycle = 0; cycle < 150; ++cycle) first.advanceCycle();

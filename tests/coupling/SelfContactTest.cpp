@@ -21,6 +21,7 @@
 #include "fem/SurfaceSelfContact.hpp"
 #include "mesh/BoxMesh.hpp"
 #include "mesh/MshReader.hpp"
+#include "ScratchDirectory.hpp"
 
 using namespace softgrain;
 
@@ -31,8 +32,7 @@ constexpr double kPi = std::numbers::pi;
 
 std::filesystem::path freshDirectory(const std::string& name)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("softgrainSelfContact_" + name);
-    std::filesystem::remove_all(dir);
+    const auto dir = softgrain::testSupport::scratchDirectory("selfContact_" + name);
     std::filesystem::create_directories(dir / "system");
     return dir;
 }

@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace softgrain::dem {
 namespace {
@@ -73,6 +75,115 @@ TEST(ObliqueImpact, SlidingRegimeMatchesCoulombAndStickingRegimeStaysBelowIt)
             EXPECT_LT(r.angularSpeed / coulombSpin, 0.9) << angle;
         }
     }
+}
+
+// Mindlin's no-slip tangential stiffness, S_t = 8 G* a with a = sqrt(R* delta) and, for equal
+// materials, G* = G / (2 (2 - nu)) = E / (4 (2 - nu)(1 + nu)) (Mindlin 1949; Johnson 1985, Sec.
+// 7.2), derived here by hand, not from the library's PairElasticity. Kinematic tests: spheres of
+// enormous density move as prescribed (the contact forces change their velocities by 1e-12 of
+// the prescribed ones), so the contact sees an exact history.
+//  - A sphere held at overlap delta on a plane of its own material, dragged tangentially by s:
+//    F_t = 8 G* a s while F_t < f F_n. Measured up to 8e-11 (the first step's s = 1e-10 m);
+//    tolerance 1e-9.
+//  - Two spheres sheared by s, then the pair turned rigidly by 90 deg about the contact: the
+//    spring turns with the contact, F_t keeps its magnitude and stays in the tangent plane, now
+//    along the old normal's negative. Measured: the spring loses 3.9e-4 of its length over the
+//    turn at 7.9e-5 rad per step, 9.8e-5 at half that (a second-order error of the frame's turn
+//    per step; a run turns its contacts by far less per step); tolerance 1e-3. Catches a tangential stiffness off by a factor (the 2 - nu,
+//    the 8, the contact radius) and a spring that is not rotated with the contact (frozen in
+//    space, the rigid turn alone would load or unload it).
+constexpr double kHeavy = 1e15;   // kg/m^3
+
+double mindlinShearModulus(const Material& m) { return m.youngsModulus / (4.0 * (2.0 - m.poissonRatio) * (1.0 + m.poissonRatio)); }
+
+TEST(MindlinStiffness, DraggedSphereOnAPlaneLoadsTheSpringAtEightGStarA)
+{
+    Material material = test::particleMaterial();
+    material.density = kHeavy;
+    const MaterialTable materials{material};
+    const double radius = 2e-3, overlap = 1e-3 * radius, speed = 1e-3, dt = 1e-7;
+    ParticleData particles;
+    particles.addSphere({0.0, 0.0, radius - overlap}, radius, 0, materials, 0, {speed, 0.0, 0.0});
+    DemSimulation sim(particles, materials, test::hertzMindlin(1.0, 10.0), {dt, 0.1 * radius, {}});
+    sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
+    const double contactRadius = std::sqrt(radius * overlap);
+    const double stiffness = 8.0 * mindlinShearModulus(material) * contactRadius;
+    double largestError = 0;
+    for (int step = 1; step <= 2000; ++step) {
+        sim.step();
+        const ParticleData& p = std::as_const(sim).particles();
+        const double dragged = p.x[0];   // the centre's tangential travel (no spin) is the spring's
+        largestError = std::max(largestError, std::abs(p.fx[0] + stiffness * dragged) / (stiffness * dragged));
+    }
+    const ParticleData& p = std::as_const(sim).particles();
+    std::printf("dragged sphere: F_t / (8 G* a s) - 1 up to %.2e over s = 0 ... %.3g m (F_t/F_n %.3f)\n", largestError, p.x[0],
+                std::abs(p.fx[0]) / p.fz[0]);
+    EXPECT_LT(std::abs(p.fx[0]), 10.0 * p.fz[0]);   // below the Coulomb limit: no slip
+    EXPECT_LT(largestError, 1e-9);
+    // Evaluating the forces of a state is a read: it advances no spring (it once did, by v_t dt
+    // per call, so a contact present at the start carried one step of shear too many).
+    const double before = p.fx[0];
+    sim.computeForces();
+    sim.computeForces();
+    EXPECT_EQ(std::as_const(sim).particles().fx[0], before);
+}
+
+TEST(MindlinStiffness, SpringTurnsWithAPairTurnedRigidly)
+{
+    Material material = test::particleMaterial();
+    material.density = kHeavy;
+    const MaterialTable materials{material};
+    const double radius = 2e-3, overlap = 1e-3 * radius, dt = 1e-7;
+    ParticleData start;
+    start.addSphere({0.0, 0.0, 0.0}, radius, 0, materials);
+    start.addSphere({2 * radius - overlap, 0.0, 0.0}, radius, 0, materials);
+    DemSimulation sim(start, materials, test::hertzMindlin(1.0, 10.0), {dt, 0.1 * radius, {}});
+    const double contactRadius = std::sqrt(0.5 * radius * overlap);
+    const double stiffness = 8.0 * mindlinShearModulus(material) * contactRadius;
+    // 1. Shear: sphere 1 moves along +y by s.
+    const int shearSteps = 1000;
+    const double shearSpeed = 1e-3;
+    sim.particles().vy[1] = shearSpeed;
+    sim.run(shearSteps);
+    const double shear = shearSpeed * shearSteps * dt;
+    // The tangential force on sphere 0 (dragged along +y), without the normal force's share: the
+    // normal has tilted by s / (2 r).
+    auto tangentialOnFirst = [&] {
+        const ParticleData& p = std::as_const(sim).particles();
+        const Vec3 apart{p.x[1] - p.x[0], p.y[1] - p.y[0], p.z[1] - p.z[0]};
+        const Vec3 normal = (1.0 / norm(apart)) * apart;
+        const Vec3 force{p.fx[0], p.fy[0], p.fz[0]};
+        return std::pair{normal, force - dot(force, normal) * normal};
+    };
+    const double sheared = norm(tangentialOnFirst().second);
+    // 2. Turn the pair by 90 deg about z through the contact point: positions set on the exact
+    // arc every step, velocities and spins those of the rigid rotation.
+    const int turnSteps = 20000;
+    const double omega = 0.5 * M_PI / (turnSteps * dt);
+    const Vec3 centre{0.5 * (2 * radius - overlap), 0.5 * shear, 0.0};
+    std::array<Vec3, 2> offsets;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const ParticleData& p = std::as_const(sim).particles();
+        offsets[i] = Vec3{p.x[i], p.y[i], p.z[i]} - centre;
+    }
+    for (int step = 0; step < turnSteps; ++step) {
+        const double angle = omega * step * dt, c = std::cos(angle), s = std::sin(angle);
+        ParticleData& p = sim.particles();
+        for (std::size_t i = 0; i < 2; ++i) {
+            const Vec3 r{c * offsets[i].x - s * offsets[i].y, s * offsets[i].x + c * offsets[i].y, offsets[i].z};
+            p.x[i] = centre.x + r.x, p.y[i] = centre.y + r.y, p.z[i] = centre.z + r.z;
+            p.vx[i] = -omega * r.y, p.vy[i] = omega * r.x, p.vz[i] = 0.0;
+            p.wx[i] = 0.0, p.wy[i] = 0.0, p.wz[i] = omega;
+        }
+        sim.step();
+    }
+    const auto [normal, tangential] = tangentialOnFirst();
+    std::printf("turned pair: normal (%.4f %.4f), F_t before %.6e after (%.6e %.6e), |F_t| / (8 G* a s) %.9f -> %.9f\n", normal.x,
+                normal.y, sheared, tangential.x, tangential.y, sheared / (stiffness * shear), norm(tangential) / (stiffness * shear));
+    EXPECT_NEAR(sheared, stiffness * shear, 1e-6 * stiffness * shear);
+    EXPECT_NEAR(normal.y, 1.0, 1e-6);                                        // the pair did turn
+    EXPECT_NEAR(tangential.x, -stiffness * shear, 1e-3 * stiffness * shear); // the spring turned with it
+    EXPECT_NEAR(tangential.y, 0.0, 1e-4 * stiffness * shear);
 }
 
 struct SlopeMotion {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 namespace softgrain::dem {
 namespace {
@@ -34,7 +35,12 @@ TriangulatedWall twoSquares(double halfWidth)
 // step-to-step jump in the tangential force larger than 1e-6 of it, one contact at all times.
 TEST(TriangulatedWall, SphereSlidingOverSharedEdgesFeelsSmoothSingleForce)
 {
-    const MaterialTable materials{test::particleMaterial()};
+    // A sphere of enormous density, its depth, velocity and spin set every step: the steps move
+    // it as prescribed (contact forces change its velocity by 1e-21 of the sliding speed), and
+    // each step's force pass advances the spring by the sliding speed times the step.
+    Material heavy = test::particleMaterial();
+    heavy.density = 1e15;
+    const MaterialTable materials{heavy};
     const double overlap = 1e-6, friction = 0.4, L = 5.0 * radius, speed = 0.2, dt = 1e-6;
     ParticleData particles;
     particles.addSphere({-0.6 * L, 0.3 * L, radius - overlap}, radius, 0, materials, 0, {speed, 0.0, 0.0});
@@ -46,19 +52,25 @@ TEST(TriangulatedWall, SphereSlidingOverSharedEdgesFeelsSmoothSingleForce)
     int edgesCrossed = 0, previousTriangle = -1;
     const int steps = static_cast<int>(1.2 * L / (speed * dt));
     for (int step = 0; step < steps; ++step) {
-        sim.particles().x[0] += speed * dt; // prescribed sliding at constant speed and depth
-        sim.computeForces();
+        {   // prescribed sliding at constant speed and depth
+            ParticleData& p = sim.particles();
+            p.z[0] = radius - overlap;
+            p.vx[0] = speed, p.vy[0] = 0.0, p.vz[0] = 0.0;
+            p.wx[0] = 0.0, p.wy[0] = 0.0, p.wz[0] = 0.0;
+        }
+        sim.step();
+        const ParticleData& p = std::as_const(sim).particles();
         const auto contacts = wall.contactsOf(0);
-        ASSERT_EQ(contacts.size(), 1u) << "at x = " << sim.particles().x[0];
+        ASSERT_EQ(contacts.size(), 1u) << "at x = " << p.x[0];
         if (previousTriangle >= 0 && contacts[0].triangle != previousTriangle)
             ++edgesCrossed;
         previousTriangle = contacts[0].triangle;
-        const Vec3 f = sim.particles().force(0);
+        const Vec3 f = p.force(0);
         EXPECT_NEAR(f.z / expectedNormal, 1.0, 1e-12);
         // Once the spring reaches the Coulomb limit the force stays at -f F_n.
         if (std::abs(f.x) > 0.999 * friction * f.z) {
             if (previousTangential != 0.0) {
-                EXPECT_NEAR(f.x, previousTangential, 1e-6 * std::abs(f.x)) << "at x = " << sim.particles().x[0];
+                EXPECT_NEAR(f.x, previousTangential, 1e-6 * std::abs(f.x)) << "at x = " << p.x[0];
             }
             previousTangential = f.x;
         }

@@ -22,7 +22,7 @@ foreach(target ${fuzz_targets})
   target_link_libraries(${replay} PRIVATE ${fuzz_libraries_${target}})
   add_test(NAME fuzz.replay.${fuzz_corpus_${target}}
            COMMAND ${replay} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${fuzz_corpus_${target}})
-  set_tests_properties(fuzz.replay.${fuzz_corpus_${target}} PROPERTIES TIMEOUT 120)
+  set_tests_properties(fuzz.replay.${fuzz_corpus_${target}} PROPERTIES TIMEOUT 120 LABELS "unit;fast")
 endforeach()
 
 # The readers' edge cases the fuzzer is blind to, and its seeds checked to be complete files.
@@ -30,3 +30,4 @@ add_executable(stateFileReaderTests StateFileReadersTest.cpp)
 target_link_libraries(stateFileReaderTests PRIVATE softgrain::io softgrain::coupling GTest::gtest_main)
 target_compile_definitions(stateFileReaderTests PRIVATE FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 gtest_discover_tests(stateFileReaderTests DISCOVERY_TIMEOUT 30)
+softgrain_test_labels(stateFileReaderTests unit)

@@ -16,6 +16,7 @@
 #include "coupling/DemStateFile.hpp"
 #include "coupling/FemStateFile.hpp"
 #include "io/StateFiles.hpp"
+#include "ScratchDirectory.hpp"
 
 using namespace softgrain;
 
@@ -95,7 +96,7 @@ TEST(StateFileReaders, LongRunStepCountRoundTrips)
     state.calibratedCriticalStep = 1.5e-5;
     state.calibrationElementEstimate = 1.7e-5;
     state.calibrationModel = 0xfedcba9876543210u;
-    const auto file = std::filesystem::temp_directory_path() / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".fem.state");
+    const auto file = softgrain::testSupport::scratchDirectory("stateFileReaders") / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".fem.state");
     coupling::writeFemState(file, state);
     const auto back = coupling::readFemState(file);
     std::filesystem::remove(file);
@@ -115,7 +116,7 @@ TEST(StateFileReaders, FemStateWithAnInvalidCalibrationIsCorrupt)
         state.velocity = fem::NodalVectors(2);
         state.calibratedCriticalStep = step;
         state.calibrationElementEstimate = estimate;
-        const auto file = std::filesystem::temp_directory_path() / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-calibration.fem.state");
+        const auto file = softgrain::testSupport::scratchDirectory("stateFileReaders") / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-calibration.fem.state");
         coupling::writeFemState(file, state);
         const auto message = inputError([&] { (void)coupling::readFemState(file); });
         std::filesystem::remove(file);
@@ -159,7 +160,7 @@ TEST(StateFileReaders, NodalVectorOfUnequalComponentsIsCorrupt)
     state.velocity = fem::NodalVectors(2);
     state.position.y.pop_back();
     state.position.z.pop_back();
-    const auto file = std::filesystem::temp_directory_path() / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-unequal.fem.state");
+    const auto file = softgrain::testSupport::scratchDirectory("stateFileReaders") / ("stateFileReaders-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-unequal.fem.state");
     coupling::writeFemState(file, state);
     const auto message = inputError([&] { (void)coupling::readFemState(file); });
     std::filesystem::remove(file);

@@ -11,6 +11,7 @@
 #include "mesh/GripperGeometry.hpp"
 #include "mesh/MeshChecks.hpp"
 #include "mesh/MshReader.hpp"
+#include "ScratchDirectory.hpp"
 
 using namespace softgrain;
 
@@ -30,8 +31,7 @@ const ParameterSet parameterSets[] = {
 
 std::filesystem::path makeCase(const std::string& name, const std::string& dictText)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("softgrainMeshTest_" + name);
-    std::filesystem::remove_all(dir);
+    const auto dir = softgrain::testSupport::scratchDirectory("gripperMesh_" + name);
     std::filesystem::create_directories(dir / "system");
     std::ofstream(dir / "system" / "gripperMeshDict") << "FoamFile { object gripperMeshDict; }\n" << dictText;
     return dir;

@@ -7,6 +7,7 @@
 #include "mesh/BoxMesh.hpp"
 #include "mesh/MeshChecks.hpp"
 #include "mesh/MshReader.hpp"
+#include "ScratchDirectory.hpp"
 
 using namespace softgrain;
 
@@ -56,7 +57,7 @@ $EndElements
 
 std::filesystem::path writeFile(const std::string& name, const std::string& text)
 {
-    const auto file = std::filesystem::temp_directory_path() / name;
+    const auto file = softgrain::testSupport::scratchDirectory("msh") / name;
     std::ofstream(file) << text;
     return file;
 }

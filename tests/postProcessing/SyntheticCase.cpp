@@ -9,13 +9,13 @@
 
 #include "io/StateFiles.hpp"
 #include "mesh/MshReader.hpp"
+#include "ScratchDirectory.hpp"
 
 namespace softgrain::postProcessing::synthetic {
 
 std::filesystem::path makeMeshedCase(const std::string& name, const std::string& dictText)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("softgrainPostProcessingTest_" + name);
-    std::filesystem::remove_all(dir);
+    const auto dir = softgrain::testSupport::scratchDirectory("postProcessing_" + name);
     std::filesystem::create_directories(dir / "system");
     std::ofstream(dir / "system" / "gripperMeshDict") << "FoamFile { object gripperMeshDict; }\n" << dictText;
     const auto result = runApplication(GRIPPER_MESH_EXE, dir);

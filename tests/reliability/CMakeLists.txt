@@ -15,7 +15,7 @@ set(reliability_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # The base case (coarse mesh, hand-written particles), made once for all the cases.
 add_test(NAME reliability.setup COMMAND ${SOFTGRAIN_PYTHON} ${reliability_script} ${reliability_app_args} setup ${reliability_base})
-set_tests_properties(reliability.setup PROPERTIES FIXTURES_SETUP reliabilityBase TIMEOUT 120)
+set_tests_properties(reliability.setup PROPERTIES FIXTURES_SETUP reliabilityBase TIMEOUT 120 LABELS "reliability;fast")
 
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${reliability_script})
 execute_process(COMMAND ${SOFTGRAIN_PYTHON} ${reliability_script} list
@@ -39,7 +39,7 @@ foreach(row ${reliability_cases})
   add_test(NAME ${test_name}
            COMMAND ${SOFTGRAIN_PYTHON} ${reliability_script} ${reliability_app_args} run ${reliability_base} ${reliability_work} ${case_id})
   # TIMEOUT: the outer guard against a hang (the script's own limit per case is 60 s).
-  set_tests_properties(${test_name} PROPERTIES FIXTURES_REQUIRED reliabilityBase TIMEOUT 90)
+  set_tests_properties(${test_name} PROPERTIES FIXTURES_REQUIRED reliabilityBase TIMEOUT 90 LABELS "reliability;fast")
   if(case_state STREQUAL "DISABLED")
     set_tests_properties(${test_name} PROPERTIES DISABLED TRUE)
   endif()
@@ -57,7 +57,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults.py)
   foreach(fault sigtermRestart sigkillRestart secondSolverRefused fullDisk existingResults restartMatchesUninterrupted)
     add_test(NAME reliability.fault.${fault}
              COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults.py ${reliability_app_args} ${fault} ${CMAKE_CURRENT_BINARY_DIR}/faults)
-    set_tests_properties(reliability.fault.${fault} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+    set_tests_properties(reliability.fault.${fault} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "reliability;fast")
+    if(fault MATCHES "sigkillRestart|restartMatchesUninterrupted")
+      set_tests_properties(reliability.fault.${fault} PROPERTIES LABELS "reliability;slow")
+    endif()
     list(APPEND reliability_tests reliability.fault.${fault})
   endforeach()
 endif()

@@ -6,9 +6,9 @@ foreach(script ${tutorial_scripts})
   string(REPLACE "/" "." test_name ${tutorial})
   add_test(NAME tutorial.${test_name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.sh ${CMAKE_SOURCE_DIR} ${tutorial} ${CMAKE_CURRENT_BINARY_DIR}/run)
-  set_tests_properties(tutorial.${test_name} PROPERTIES TIMEOUT 1200 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+  set_tests_properties(tutorial.${test_name} PROPERTIES TIMEOUT 1200 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "tutorial;slow")
 endforeach()
 
 # The studies' shared shell functions (tutorials/studies/StudyFunctions): -fill, -packings, -slurm.
 add_test(NAME tutorial.studyFunctions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studyFunctions_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/studyFunctions)
-set_tests_properties(tutorial.studyFunctions PROPERTIES TIMEOUT 60 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}")
+set_tests_properties(tutorial.studyFunctions PROPERTIES TIMEOUT 60 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "tutorial;slow")

@@ -246,7 +246,12 @@ private:
 // face b. Adds what it finds to `out`; returns whether there was anything.
 class PairTest {
 public:
-    PairTest(std::span<const mesh::Quad> faces, double gap, double depth) : faces_(faces), gap_(gap), depth_(depth) {}
+    PairTest(std::span<const mesh::Quad> faces, const mesh::NodeCoordinates& reference, std::span<const Vector> referenceCentres,
+             std::span<const Vector> referenceNormals, double gap, double depth)
+        : faces_(faces), reference_(reference), referenceCentres_(referenceCentres), referenceNormals_(referenceNormals), gap_(gap),
+          depth_(depth)
+    {
+    }
 
     bool run(std::size_t a, const FaceGeometry& faceA, std::size_t b, const FaceGeometry& faceB, Findings& out) const
     {
@@ -265,9 +270,14 @@ public:
             else if (!out.touching || touchingBefore(e, *out.touching)) out.touching = e;
             flagged = true;
         };
-        // A node near the face, or behind it over it.
+        // A node near the face, or behind it over it. A node that lay behind the face's plane in
+        // the mesh too is on the far skin of the body under that face (a cap or a wall thicker
+        // than the exclusion radius): being near or behind it now is the layer's thickness,
+        // however thin the load has made it (element collapse is the solver's check), not a
+        // touching or a crossing. An edge through the face (below) still is one.
         for (int k = 0; k < 4; ++k) {
             const Vector& p = corners[k];
+            if ((reference_[static_cast<std::size_t>(faces_[a][k])] - referenceCentres_[b]).dot(referenceNormals_[b]) < -depth_) continue;
             double gap = std::numeric_limits<double>::infinity();
             Vector nearest = p;
             bool crossed = false;
@@ -304,6 +314,8 @@ public:
 
 private:
     std::span<const mesh::Quad> faces_;
+    const mesh::NodeCoordinates& reference_;
+    std::span<const Vector> referenceCentres_, referenceNormals_;   // per face, the normal a unit vector
     double gap_, depth_;
 };
 
@@ -324,6 +336,10 @@ SurfaceSelfContact::SurfaceSelfContact(const mesh::HexMesh& mesh, const SelfCont
             edges.push_back((reference_[static_cast<std::size_t>(q[(k + 1) % 4])] - reference_[static_cast<std::size_t>(q[k])]).norm());
         }
         referenceCentre_.push_back(centre);
+        // The quad's area vector, (x2 - x0) x (x3 - x1): the orientation of both its triangles.
+        const Vector area = (reference_[static_cast<std::size_t>(q[2])] - reference_[static_cast<std::size_t>(q[0])])
+                                .cross(reference_[static_cast<std::size_t>(q[3])] - reference_[static_cast<std::size_t>(q[1])]);
+        referenceNormal_.push_back(area.norm() > 0 ? Vector(area.normalized()) : Vector::Zero());
     }
     // The median, not the mean or the largest: a few long cells (a coarse cap, a graded mesh)
     // must not widen the exclusion over the whole surface.
@@ -339,7 +355,7 @@ std::optional<SelfContactEvent> SurfaceSelfContact::check(const NodalVectors& po
     if (positions.size() != reference_.size()) throw std::invalid_argument("SurfaceSelfContact::check: positions of another mesh");
     const Scene scene(faces_, referenceCentre_, positions, std::max(gap(), depth()));
     if (!scene.finite()) return std::nullopt;
-    const PairTest test(faces_, gap(), depth());
+    const PairTest test(faces_, reference_, referenceCentre_, referenceNormal_, gap(), depth());
     const auto excluded = static_cast<float>(exclusionRadius() * exclusionRadius());
     const auto neighbours = [&](std::size_t a, std::size_t b) {
         const auto& p = scene.box(a).referenceCentre;

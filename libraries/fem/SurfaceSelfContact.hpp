@@ -9,7 +9,9 @@
 //   - crossing: an edge of one face passes through a triangle of the other (two surfaces that
 //     intersect always have such an edge), or a node lies behind the other face, over it, within
 //     depthFraction of the element size (the signed distance against its outward normal);
-//   - touching: a node within gapFraction of the element size of the other face.
+//   - touching: a node within gapFraction of the element size of the other face;
+// the node tests skip a node that lay behind the face's plane in the mesh too (the far skin of a
+// cap or wall thicker than the exclusion radius, squeezed thin: a thin layer, not a contact).
 // Neighbours are faces that share a node or whose centres were closer than exclusionSizes
 // element sizes in the reference mesh: the two skins of one thin wall (two cells through it) and
 // the faces around a node are always close and never count. What is detected is two surface
@@ -73,6 +75,7 @@ private:
     mesh::NodeCoordinates reference_;
     std::vector<mesh::Quad> faces_;
     std::vector<Eigen::Vector3d> referenceCentre_;   // per face
+    std::vector<Eigen::Vector3d> referenceNormal_;   // per face, outward, unit
     double elementSize_ = 0;
 };
 

@@ -259,3 +259,38 @@ TEST(SurfaceSelfContact, FingerLikeBlockStraightShrunkOrBentIsClear)
 }
 
 } // namespace
+
+// (5) A slab thicker than the exclusion radius (four 2 mm cells through 8 mm, as a cap four
+// cells thick; the exclusion is 3 element sizes, 6 mm), squeezed to half and to 0.3 of an element
+// size in thickness, flat and also bent: its two skins are one body's, never a crossing, though each
+// lies behind the other's faces within the depth window. Catches the case the 1.5 mm default
+// finger stopped on (its 4 mm cap over a jammed bed squeezed to 0.7 mm, 3 cells against the
+// exclusion's 4.5 mm: "passed through itself"). A real crossing of the same slab (an edge of one
+// skin pushed through the other) is still found.
+TEST(SurfaceSelfContact, ASlabSqueezedThinIsNotACrossing)
+{
+    const mesh::HexMesh slab = mesh::boxMesh({0, 0, 0}, {0.04, 0.02, 0.008}, {20, 10, 4});
+    const fem::SurfaceSelfContact check(slab);
+    ASSERT_LT(check.exclusionRadius(), 0.008);
+    // Of an element size: 1 mm and 0.6 mm thick. (Squeezed to 0.1, the side faces' cells are
+    // slivers whose corners come within the touching gap of the next face round the edge.)
+    for (const double squeezed : {0.5, 0.3}) {
+        const double thickness = squeezed * check.elementSize();
+        const auto flat = placed(slab, [&](const Vector& p) { return Vector(p.x(), p.y(), p.z() / 0.008 * thickness); });
+        EXPECT_FALSE(check.check(flat)) << "flat, " << thickness << " m thick";
+        // Bent about the y axis, radius 30 mm: the squeezed slab as a curved cap.
+        const auto bent = placed(slab, [&](const Vector& p) {
+            const double r = 0.03 + p.z() / 0.008 * thickness, angle = (p.x() - 0.02) / 0.03;
+            return Vector(r * std::sin(angle), p.y(), r * std::cos(angle));
+        });
+        EXPECT_FALSE(check.check(bent)) << "bent, " << thickness << " m thick";
+    }
+    // The bottom skin's middle nodes pushed up through the top skin by half an element size.
+    const auto pierced = placed(slab, [&](const Vector& p) {
+        const bool middle = std::abs(p.x() - 0.02) < 0.003 && std::abs(p.y() - 0.01) < 0.003 && p.z() == 0;
+        return Vector(p.x(), p.y(), middle ? 0.008 + 0.5 * check.elementSize() : p.z());
+    });
+    const auto event = check.check(pierced);
+    ASSERT_TRUE(event);
+    EXPECT_TRUE(event->crossing);
+}

@@ -1,6 +1,7 @@
 # Unit and validation tests, one folder per library; each folder adds its own ctest entries.
 # Labels, for choosing a tier (README, "Tests"):
-#   fast         every test under about a second; `ctest -L fast` runs them all in well under a minute
+#   fast         the quick tests (a few seconds each at most); `ctest -L fast -j2` runs them all in
+#                about half a minute
 #   slow         the rest: the tutorials, the coupled runs, the long validation runs
 #   unit         code against exact expectations (dictionaries, meshes, files, bad input)
 #   physics      the mechanics against theory or a reference (dem, fem, coupling, post-processing)

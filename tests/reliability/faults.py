@@ -7,6 +7,7 @@
   faults.py --app NAME=PATH ... fullDisk            WORK   (skips, exit 77, without a tmpfs)
   faults.py --app NAME=PATH ... existingResults     WORK
   faults.py --app NAME=PATH ... restartMatchesUninterrupted WORK
+  faults.py --app NAME=PATH ... restartDuringHold   WORK
 
 sigtermRestart: SIGTERM while the solver is in its time loop makes it write the current state
     as a complete time directory and exit 0; `demFemSolver -latestTime` then starts from that
@@ -22,6 +23,10 @@ restartMatchesUninterrupted: a run stopped at its first time directory and conti
     -latestTime ends with the same bytes in every file of its last time directory as a run never
     stopped (the actuation shortens the membrane's step three times on the way: the restart
     must take the same steps; it did not while the critical-step calibration was not saved).
+restartDuringHold: a run that holds for equilibrium after endTime, restarted with -latestTime from a
+    time directory written during the hold, reports the actuation as done (no negative step count or
+    percentage: it printed "-366 FEM steps" and "-35.0%"), holds on to the same end and ends with
+    the same bytes as the run never stopped.
 existingResults: a second run from the start time over a case that has later time directories
     exits 1 naming them and the options and changes nothing; -latestTime continues from the
     latest one; -overwrite removes them (also those the new run does not write again) and runs.
@@ -159,6 +164,16 @@ def sigterm_restart(apps: dict, work: Path) -> None:
     check_complete(case, latest, 16)
 
 
+def check_same_last_directory(straight: Path, restarted: Path) -> None:
+    """Both runs end in the same time directory, every file of it with the same bytes."""
+    last = time_directories(straight)[-1]
+    check(time_directories(restarted)[-1] == last, f"both runs end in time directory {last}")
+    straightFiles, restartedFiles = digest(straight / last), digest(restarted / last)
+    check(straightFiles.keys() == restartedFiles.keys(), f"{last}/ holds the same files after the restart as without it")
+    for f in straightFiles:
+        check(straightFiles[f] == restartedFiles[f], f"{last}/{f}: the same bytes after the restart as without it")
+
+
 def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
     cases = {}
     for name in ("uninterrupted", "restarted"):
@@ -183,12 +198,44 @@ def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
     print(second.stdout[-1500:], second.stderr)
     check(second.returncode == 0, f"-latestTime: exit status 0 (got {second.returncode})")
     check("Starting from time 0.015:" in second.stdout, "-latestTime: starts from 0.015")
+    check_same_last_directory(cases["uninterrupted"], case)
+
+
+def restart_during_hold(apps: dict, work: Path) -> None:
+    cases = {}
+    for name in ("uninterrupted", "restarted"):
+        case = work / ("restartDuringHold-" + name)
+        make_case(apps, case, "0.002", "0.001")
+        # The actuation done by endTime, then held past it by a tolerance no run reaches, to
+        # endTime + maxHoldTime.
+        rel.set_value("constant/actuationProperties", "actuationTime", "0.0015")(case)
+        rel.set_value("constant/actuationProperties", "T1", "301")(case)   # -0.01: fast yet stable
+        rel.set_value(rel.CONTROL, "hold", "yes")(case)
+        rel.set_value(rel.CONTROL, "tolerance", "1e-30")(case)
+        rel.set_value(rel.CONTROL, "maxHoldTime", "0.002")(case)
+        cases[name] = case
+    straight = run_solver(apps, "-case", str(cases["uninterrupted"]))
+    print(straight.stdout[-1500:], straight.stderr)
+    check(straight.returncode == 0, f"uninterrupted run: exit status 0 (got {straight.returncode})")
+    check("maxHoldTime ran out" in straight.stdout, "the uninterrupted run holds to maxHoldTime")
     last = time_directories(cases["uninterrupted"])[-1]
-    check(time_directories(case)[-1] == last, f"both runs end in time directory {last}")
-    straightFiles, restartedFiles = digest(cases["uninterrupted"] / last), digest(case / last)
-    check(straightFiles.keys() == restartedFiles.keys(), f"{last}/ holds the same files after the restart as without it")
-    for f in straightFiles:
-        check(straightFiles[f] == restartedFiles[f], f"{last}/{f}: the same bytes after the restart as without it")
+    check(float(last) > 0.003, f"the uninterrupted run writes time directories during the hold (last {last})")
+    case = cases["restarted"]
+    first = run_solver(apps, "-case", str(case))
+    check(first.returncode == 0, f"first run: exit status 0 (got {first.returncode})")
+    for name in time_directories(case):
+        if float(name) > 0.0030001:
+            shutil.rmtree(case / name)
+    second = run_solver(apps, "-case", str(case), "-latestTime")
+    print(second.stdout[-2500:], second.stderr)
+    check(second.returncode == 0, f"-latestTime from the hold: exit status 0 (got {second.returncode})")
+    check("Starting from time 0.003:" in second.stdout, "-latestTime: starts from 0.003, inside the hold")
+    check("End time 0.002 s: already reached at the start time 0.003 s" in second.stdout,
+          "the restart says endTime is already reached")
+    negative = re.findall(r"-\d+ (?:FEM|DEM) steps|\s-\d+\.\d%", second.stdout)
+    check(not negative, f"no negative step count or percentage in the restart's output (found {negative})")
+    check("maxHoldTime ran out" in second.stdout, "the restart holds to the same end, endTime + maxHoldTime")
+    check_same_last_directory(cases["uninterrupted"], case)
 
 
 def second_solver_refused(apps: dict, work: Path) -> None:
@@ -380,7 +427,7 @@ def main(argv: list[str]) -> int:
     work.mkdir(parents=True, exist_ok=True)
     {"sigtermRestart": sigterm_restart, "sigkillRestart": sigkill_restart, "secondSolverRefused": second_solver_refused,
      "fullDisk": full_disk, "existingResults": existing_results,
-     "restartMatchesUninterrupted": restart_matches_uninterrupted}[argv[0]](apps, work)
+     "restartMatchesUninterrupted": restart_matches_uninterrupted, "restartDuringHold": restart_during_hold}[argv[0]](apps, work)
     print("OK")
     return 0
 

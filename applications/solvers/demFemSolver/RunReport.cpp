@@ -34,9 +34,14 @@ void describeRun(const coupling::CaseSettings& settings, const coupling::Coupled
                     "inverse mass / %.3g, smooth ones and translation unchanged, %d smoothing passes per step (quasiStatic/selectiveMassScaling)\n",
                     q.selectiveMassScaling, 1.0 + reciprocal->beta(), reciprocal->smoothingPasses());
     const double endTime = settings.control.endTime;
-    const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps
-    std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n", endTime, totalCycles,
-                totalCycles * steps.subCycles);
+    if (solver.time() < endTime) {
+        const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps
+        std::printf("End time %g s: %lld FEM steps, %lld DEM steps (the paper: 1e7 steps of 1e-6 s)\n", endTime, totalCycles,
+                    totalCycles * steps.subCycles);
+    } else {
+        // A restart from a time directory written during the equilibrium hold.
+        std::printf("End time %g s: already reached at the start time %g s\n", endTime, solver.time());
+    }
     const auto& equilibrium = settings.control.equilibrium;
     const bool hold = holdsForEquilibrium(settings);
     if (equilibrium.hold && !hold)

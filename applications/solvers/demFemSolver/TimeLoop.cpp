@@ -110,7 +110,8 @@ void TimeLoop::printProgress(const coupling::Diagnostics& d, bool writeNow, std:
 {
     const auto& steps = solver_.timeSteps();
     const double elapsed = std::chrono::duration<double>(now - wallStart_).count();
-    const double done = std::min(1.0, (solver_.time() - startTime_) / (endTime_ - startTime_));
+    // A restart during the equilibrium hold starts at or after endTime: the actuation is all done.
+    const double done = endTime_ > startTime_ ? std::min(1.0, (solver_.time() - startTime_) / (endTime_ - startTime_)) : 1.0;
     // The escape count costs a sweep over every cavity face: at writes only.
     const std::size_t outside = writeNow ? solver_.particlesOutside() : 0;
     timeLeft_.record(solver_.time(), solver_.cycles() - startCycles_, elapsed);

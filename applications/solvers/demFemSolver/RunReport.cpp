@@ -81,6 +81,14 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                             : (holdsForEquilibrium(settings) ? "equilibrium/maxHoldTime ran out first" : "the finger is still moving"),
                     midRamp ? "run to the end of the actuation (endTime >= actuationTime)"
                             : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp it closer to critical (quasiStatic/membraneDamping)");
+        // A quarter of the checks: one negative product can be a reversal of slow motion.
+        const auto& ringing = loop.ringingInHold();
+        if (ringing.checks > 0 && 4 * ringing.negativeKinetic >= ringing.checks)
+            std::printf("Warning: the membrane rings at its stability limit: its kinetic energy (the product of its half-step velocities) was negative "
+                        "at %lld of %lld health checks after endTime, so its motion reverses from step to step. Such a mode is not damped out "
+                        "while the particles' stiff contacts feed it and keeps the residual up; a smaller timeStep/femSafetyFactor lets it decay "
+                        "(docs/model.md, \"Equilibrium\")\n",
+                        static_cast<long long>(ringing.negativeKinetic), static_cast<long long>(ringing.checks));
     } else if (loop.heldToEquilibrium()) {
         std::printf("Equilibrium reached %g s after endTime (held)\n", solver.time() - settings.control.endTime);
     }

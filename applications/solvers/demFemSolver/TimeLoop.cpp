@@ -68,6 +68,10 @@ TimeLoop::Outcome TimeLoop::run()
                 }
                 deepest_.overlap = std::max(deepest_.overlap, d.largestOverlapFraction);
                 deepest_.wall = std::max(deepest_.wall, d.largestWallOverlap);
+                if (reached(endTime_)) {
+                    ++ringing_.checks;
+                    if (d.femKinetic < 0) ++ringing_.negativeKinetic;
+                }
                 if (writeNow || progressNow) printProgress(d, writeNow, now);
             }
             if (writeNow) {

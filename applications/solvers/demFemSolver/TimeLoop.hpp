@@ -45,6 +45,14 @@ public:
     // The residuals that ended the hold (the last window end after endTime), if any.
     [[nodiscard]] const std::optional<coupling::Diagnostics>& held() const { return held_; }
     [[nodiscard]] const Deepest& deepest() const { return deepest_; }
+    // Health checks after endTime, and those of them at which the membrane's kinetic energy (the
+    // product of its half-step velocities, ExplicitSolver) was negative: its motion then reverses
+    // from one step to the next, a mode at the stability limit ringing, which no damping of the
+    // hold removes while something (the particles' stiff contacts) keeps feeding it.
+    struct Ringing {
+        std::int64_t checks = 0, negativeKinetic = 0;
+    };
+    [[nodiscard]] const Ringing& ringingInHold() const { return ringing_; }
 
 private:
     bool reached(double t) const;
@@ -65,6 +73,7 @@ private:
     std::optional<coupling::Diagnostics> held_;
     bool heldToEquilibrium_ = false;
     Deepest deepest_;
+    Ringing ringing_;
 };
 
 } // namespace softgrain::solvers

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +47,100 @@ Rebound obliqueImpact(double incidenceDegrees, double friction)
     EXPECT_TRUE(touched);
     // Friction against +x sliding acts at the bottom point and spins the sphere about +y.
     return {sim.particles().vx[0], sim.particles().wy[0]};
+}
+
+// The oblique impact of Maw, Barber & Fawcett (1976) in their normalised form: an elastic sphere
+// without spin meets a plane of its own material with contact-point tangential speed V_t1 and
+// normal speed v_n, and leaves with V_t2. psi = V_t / (f (1 + e) v_n), here e = 1. The reference
+// is the one-dimensional impact the Hertz-Mindlin law reduces to for a sphere on a plane, integrated
+// here apart from the library: delta'' = -F_n / m, F_n = 4/3 E* sqrt(R) delta^1.5; the centre's
+// v' = F_t / m and the spin w' = -r F_t / I about the arm r = R - delta to the contact patch
+// (I = 2/5 m R^2), the contact point moving at V = v - r w; the spring xi' = V, F_t = -8 G* a xi
+// with a = sqrt(R delta), capped at f F_n with xi shortened to match (E* = E / (2 (1 - nu^2)),
+// G* = G / (2 (2 - nu)) for equal materials, by hand). Semi-implicit Euler at 400,000 steps per
+// contact; psi2 from v - R w after the contact. MBF's three regimes: at small psi1 the contact
+// sticks and the point leaves with most of its speed (psi2 ~ 0.8 psi1 here); from psi1 of about 1
+// the tangential compliance throws it back (psi2 < 0, MBF's negative recoil, deepest near psi1 = 2);
+// from psi1 = 7/2 it slides throughout, psi2 = psi1 - 7/2 (rigid-body Coulomb, to the arm's
+// shortening by delta). Catches a torque arm, a moment of inertia or a tangential stiffness off by any factor, a cap
+// at the wrong force, a spring that forgets or doubles its history.
+double reducedImpactRecoil(double psi1, double friction)
+{
+    const Material m = test::particleMaterial();
+    const double radius = 2e-3, vn = 1.0;
+    const double mass = m.density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    const double eStar = m.youngsModulus / (2.0 * (1.0 - m.poissonRatio * m.poissonRatio));
+    const double gStar = m.youngsModulus / (2.0 * (1.0 + m.poissonRatio)) / (2.0 * (2.0 - m.poissonRatio));
+    // Hertz's contact time, 2.87 (m^2 / (R E*^2 v))^(1/5) with m* = m, R* = R for a plane.
+    const double tc = 2.87 * std::pow(mass * mass / (radius * eStar * eStar * vn), 0.2);
+    const double dt = tc / 4e5;
+    const double inertia = 0.4 * mass * radius * radius;
+    double delta = 0.0, normalSpeed = vn, centreSpeed = psi1 * friction * 2.0 * vn, spin = 0.0, xi = 0.0;
+    do {
+        const double a = std::sqrt(radius * std::max(delta, 0.0));
+        const double normalForce = 4.0 / 3.0 * eStar * a * std::max(delta, 0.0);
+        const double stiffness = 8.0 * gStar * a;
+        double tangentialForce = -stiffness * xi;
+        if (std::abs(tangentialForce) > friction * normalForce) {
+            tangentialForce = std::copysign(friction * normalForce, tangentialForce);
+            xi = stiffness > 0.0 ? -tangentialForce / stiffness : 0.0;
+        }
+        const double arm = radius - std::max(delta, 0.0);
+        normalSpeed -= dt * normalForce / mass;
+        centreSpeed += dt * tangentialForce / mass;
+        spin -= dt * arm * tangentialForce / inertia;
+        delta += dt * normalSpeed;
+        xi += dt * (centreSpeed - arm * spin);
+    } while (delta > 0.0);
+    return (centreSpeed - radius * spin) / (friction * 2.0 * vn);
+}
+
+// The library's sphere on a plane wall at the same psi1 (its own step, a thousandth of the contact
+// time): psi2 from the centre's speed and spin after the contact, V_t = v_x - R w_y.
+double simulatedRecoil(double psi1, double friction)
+{
+    const Material material = test::particleMaterial();
+    const MaterialTable materials{material};
+    const double radius = 2e-3, vn = 1.0, vt = psi1 * friction * 2.0 * vn;
+    ParticleData particles;
+    const double mass = material.density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    const double dt = hertzContactTime(mass, radius, pairElasticity(material, material).effectiveModulus, vn) / 1000.0;
+    particles.addSphere({0.0, 0.0, radius + 2.0 * vn * dt}, radius, 0, materials, 0, {vt, 0.0, -vn});
+    DemSimulation sim(particles, materials, test::hertzMindlin(1.0, friction), {dt, 0.1 * radius, {}});
+    sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
+    bool touched = false;
+    for (int step = 0; step < 20000; ++step) {
+        sim.step();
+        const bool inContact = sim.particles().z[0] < radius;
+        touched = touched || inContact;
+        if (touched && !inContact) break;
+    }
+    EXPECT_TRUE(touched);
+    return (sim.particles().vx[0] - radius * sim.particles().wy[0]) / (friction * 2.0 * vn);
+}
+
+// Measured, |psi2 - reference| over the curve: at most 1.2e-5 (psi2 from -0.76 to +2.5);
+// tolerance 5e-5. The sliding regime sits 0.012 above psi1 - 7/2 in both: the arm R - delta
+// (delta about 0.006 R at 1 m/s) turns the sphere a little less than rigid-body theory's R.
+TEST(ObliqueImpact, RecoilCurveFollowsTheHertzMindlinImpactOfMawBarberFawcett)
+{
+    const double f = 0.3;
+    double largest = 0.0, lowest = 0.0;
+    for (const double psi1 : {0.1, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0}) {
+        const double reference = reducedImpactRecoil(psi1, f);
+        const double simulated = simulatedRecoil(psi1, f);
+        std::printf("psi1 %4.2f: psi2 %+.5f, reference %+.5f (rigid-body sliding %+.3f)\n", psi1, simulated, reference, psi1 - 3.5);
+        EXPECT_NEAR(simulated, reference, 5e-5) << "psi1 " << psi1;
+        largest = std::max(largest, std::abs(simulated - reference));
+        lowest = std::min(lowest, reference);
+        if (psi1 >= 4.0) {
+            EXPECT_NEAR(reference, psi1 - 3.5, 0.02) << "the reference slides throughout: rigid-body Coulomb";
+        }
+        if (psi1 >= 1.0 && psi1 <= 3.0) {
+            EXPECT_LT(reference, 0.0) << "the reference's negative recoil";
+        }
+    }
+    std::printf("largest |psi2 - reference| %.2e; the deepest recoil %.3f\n", largest, lowest);
 }
 
 // Reference: rigid-body Coulomb impact theory (Maw, Barber & Fawcett 1976; Chung & Ooi 2011,

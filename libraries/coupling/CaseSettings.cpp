@@ -5,7 +5,8 @@
 #include <optional>
 
 #include "core/Dictionary.hpp"
-#include "core/Suggest.hpp"
+#include "core/Selection.hpp"
+#include "fem/MaterialInput.hpp"
 #include "coupling/ParticleInputs.hpp"
 #include "fem/Eigenstrain.hpp"
 
@@ -14,7 +15,6 @@ namespace {
 
 using core::Dictionary;
 
-using core::namesOf;
 
 ControlSettings readControl(const Dictionary& d, const core::Messages& out)
 {
@@ -92,24 +92,9 @@ MembraneSettings readMembrane(const Dictionary& d, const core::Messages& out)
 {
     MembraneSettings m;
     m.density = d.getPositive("density");
-    static const std::vector<std::string> models{"neoHookean", "stVenantKirchhoff"};
-    m.materialModel = d.getChoice("model", models);
-    for (const auto& other : models)
-        if (other != m.materialModel) d.allowUnread(other);
-    const Dictionary& coeffs = d.subDict(m.materialModel);
-    const double nu = coeffs.getInRange("poissonRatio", -1.0, 0.5, true, true);
-    out.info("Selecting membrane material %s\n", m.materialModel.c_str());
-    if (m.materialModel == "neoHookean") {
-        const double mu = coeffs.getPositive("shearModulus");
-        m.material = fem::NeoHookean::fromShearAndPoisson(mu, nu);
-    } else {
-        m.material = fem::StVenantKirchhoff::fromYoungAndPoisson(coeffs.getPositive("youngsModulus"), nu);
-    }
+    m.material = fem::readMaterial(d, "model", out);
     const auto moduli = fem::smallStrainModuli(m.material);
-    const auto formulations = namesOf(fem::kFormulations);
-    const std::string formulation = d.getChoiceOrDefault("formulation", formulations, "onePointHourglass");
-    out.info("Selecting element formulation %s\n", formulation.c_str());
-    m.formulation = fem::formulationByName(formulation);
+    m.formulation = core::selectByName(d, "formulation", "element formulation", fem::kFormulations, out, "onePointHourglass").formulation;
     if (d.found("hourglass")) {
         const Dictionary& h = d.subDict("hourglass");
         static const std::vector<std::string> types{"stiffness", "viscous"};
@@ -143,16 +128,12 @@ MembraneSettings readMembrane(const Dictionary& d, const core::Messages& out)
 ActuationSettings readActuation(const Dictionary& d, const core::Messages& out)
 {
     ActuationSettings a;
-    const auto modes = namesOf(kActuationModes);
-    a.modeName = d.getChoice("actuation", modes);
-    for (const auto& other : modes)
-        if (other != a.modeName) d.allowUnread(other);
-    out.info("Selecting actuation %s\n", a.modeName.c_str());
-    a.mode = std::find_if(kActuationModes.begin(), kActuationModes.end(), [&](const auto& e) { return e.name == a.modeName; })->mode;
+    const ActuationModeEntry& mode = core::selectByName(d, "actuation", "actuation", kActuationModes, out);
+    a.modeName = std::string(mode.name);
+    a.mode = mode.mode;
     a.actuationTime = d.getPositive("actuationTime");
     const Dictionary& m = d.subDict(a.modeName);
-    const auto laws = namesOf(fem::rampLaws());
-    a.law = m.getChoiceOrDefault("law", laws, "linear");
+    a.law = std::string(core::selectByName(m, "law", "ramp law", fem::rampLaws(), out, "linear").name);
     if (a.mode == ActuationMode::shrinkage || a.mode == ActuationMode::expansion) {
         // The paper's law eps = coefficient (T1 - T0) tau, tau = t / actuationTime in [0, 1].
         const char* coefficientName = a.mode == ActuationMode::shrinkage ? "gamma" : "alpha";

@@ -26,7 +26,6 @@ namespace softgrain::coupling {
 inline constexpr double kContactModulusFactor = 100;
 
 struct MembraneSettings {
-    std::string materialModel;        // neoHookean | stVenantKirchhoff
     fem::Material material;
     double density = 950;
     fem::Formulation formulation = fem::Formulation::onePointHourglass;

@@ -75,7 +75,7 @@ void MembraneWall::accumulate(const dem::TriangulatedWall& wall)
 void MembraneWall::applyTo(fem::ExplicitSolver& fem)
 {
     if (steps_ == 0) return;
-    auto& f = fem.externalForces();
+    auto& f = fem.nextStepLoads();
     const double mean = 1.0 / steps_;
     for (std::size_t i = 0; i < meshNode_.size(); ++i) {
         const auto n = static_cast<std::size_t>(meshNode_[i]);

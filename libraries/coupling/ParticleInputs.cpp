@@ -1,30 +1,11 @@
 #include "coupling/ParticleInputs.hpp"
 
-#include <map>
 #include <stdexcept>
 
-#include "core/Suggest.hpp"
+#include "core/Selection.hpp"
 
 namespace softgrain::coupling {
-namespace {
-
 using core::Dictionary;
-
-using core::namesOf;
-
-// Coefficients each sub-model reads, from the sub-dictionary named after it.
-const std::map<std::string, std::vector<std::string>>& modelCoefficients()
-{
-    static const std::map<std::string, std::vector<std::string>> keys{
-        {"restitution", {"restitution"}},
-        {"viscousReducedMass", {"normalDampingRate", "tangentialDampingRate"}},
-        {"mindlin", {"friction"}},
-        {"constantTorque", {"rollingFriction"}},
-    };
-    return keys;
-}
-
-} // namespace
 
 dem::MaterialTable readParticleMaterials(const Dictionary& d)
 {
@@ -41,28 +22,25 @@ dem::MaterialTable readParticleMaterials(const Dictionary& d)
 ContactSettings readContactSettings(const Dictionary& d, const core::Messages& messages)
 {
     dem::ModelCoefficients coefficients;
-    const auto slot = [&](const char* keyword, const char* role, const std::vector<std::string>& names, const std::string& fallback) {
-        const std::string name = d.getChoiceOrDefault(keyword, names, fallback);
-        messages.info("Selecting %s %s\n", role, name.c_str());
-        for (const auto& other : names)
-            if (other != name) d.allowUnread(other);
-        const auto known = modelCoefficients().find(name);
-        if (known != modelCoefficients().end()) {
-            const Dictionary& sub = d.subDict(name);
-            for (const auto& key : known->second) {
+    // Each slot's model by name, and the coefficients it declares from its sub-dictionary.
+    const auto slot = [&](const char* keyword, const char* role, const auto& table, const std::string& fallback) {
+        const auto& entry = core::selectByName(d, keyword, role, table, messages, fallback);
+        if (!entry.coefficients.empty()) {
+            const Dictionary& sub = d.subDict(entry.name);
+            for (const auto& key : entry.coefficients) {
                 const double v = sub.get<double>(key);
                 if (key == "restitution" && !(v > 0 && v <= 1)) throw sub.error(key, "expected a coefficient of restitution in (0, 1], found " + std::to_string(v));
                 if (v < 0) throw sub.error(key, "expected a value >= 0");
                 coefficients.set(key, v);
             }
         }
-        return name;
+        return entry.name;
     };
     ContactSettings s;
-    s.selection.normal = slot("normalModel", "normal contact model", namesOf(dem::normalModels()), "hertz");
-    s.selection.damping = slot("dampingModel", "contact damping model", namesOf(dem::dampingModels()), "restitution");
-    s.selection.tangential = slot("tangentialModel", "tangential contact model", namesOf(dem::tangentialModels()), "mindlin");
-    s.selection.rolling = slot("rollingModel", "rolling resistance model", namesOf(dem::rollingModels()), "none");
+    s.selection.normal = slot("normalModel", "normal contact model", dem::normalModels(), "hertz");
+    s.selection.damping = slot("dampingModel", "contact damping model", dem::dampingModels(), "restitution");
+    s.selection.tangential = slot("tangentialModel", "tangential contact model", dem::tangentialModels(), "mindlin");
+    s.selection.rolling = slot("rollingModel", "rolling resistance model", dem::rollingModels(), "none");
     try {
         s.model = dem::makeContactModel(s.selection, coefficients);
     } catch (const std::invalid_argument& e) {

@@ -47,15 +47,15 @@ SubModel select(const std::vector<SubModelEntry<SubModel>>& table, const std::st
 
 std::vector<SubModelEntry<NormalModel>> normalModels()
 {
-    return {{"hertz", [](const ModelCoefficients&) { return NormalModel{HertzNormal{}}; }}};
+    return {{"hertz", {}, [](const ModelCoefficients&) { return NormalModel{HertzNormal{}}; }}};
 }
 
 std::vector<SubModelEntry<DampingModel>> dampingModels()
 {
     return {
-        {"restitution",
+        {"restitution", {"restitution"},
          [](const ModelCoefficients& c) { return DampingModel{RestitutionDamping::fromRestitution(c.get("restitution"))}; }},
-        {"viscousReducedMass",
+        {"viscousReducedMass", {"normalDampingRate", "tangentialDampingRate"},
          [](const ModelCoefficients& c) {
              return DampingModel{ViscousReducedMassDamping{nonNegative(c, "normalDampingRate"),
                                                            nonNegative(c, "tangentialDampingRate")}};
@@ -66,16 +66,16 @@ std::vector<SubModelEntry<DampingModel>> dampingModels()
 std::vector<SubModelEntry<TangentialModel>> tangentialModels()
 {
     return {
-        {"mindlin", [](const ModelCoefficients& c) { return TangentialModel{MindlinTangential{nonNegative(c, "friction")}}; }},
-        {"none", [](const ModelCoefficients&) { return TangentialModel{NoTangential{}}; }},
+        {"mindlin", {"friction"}, [](const ModelCoefficients& c) { return TangentialModel{MindlinTangential{nonNegative(c, "friction")}}; }},
+        {"none", {}, [](const ModelCoefficients&) { return TangentialModel{NoTangential{}}; }},
     };
 }
 
 std::vector<SubModelEntry<RollingModel>> rollingModels()
 {
     return {
-        {"none", [](const ModelCoefficients&) { return RollingModel{NoRolling{}}; }},
-        {"constantTorque",
+        {"none", {}, [](const ModelCoefficients&) { return RollingModel{NoRolling{}}; }},
+        {"constantTorque", {"rollingFriction"},
          [](const ModelCoefficients& c) { return RollingModel{ConstantTorqueRolling{nonNegative(c, "rollingFriction")}}; }},
     };
 }

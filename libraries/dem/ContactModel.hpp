@@ -93,11 +93,13 @@ struct ContactModelSelection {
     std::string rolling = "none";
 };
 
-// One entry of a registration table: a name and the factory that builds the sub-model from
-// its coefficients (missing coefficients throw, naming the key).
+// One entry of a registration table: a name, the coefficients its model reads (from the
+// sub-dictionary named after it, in a case) and the factory that builds it from them (missing
+// coefficients throw, naming the key).
 template <class SubModel>
 struct SubModelEntry {
     std::string name;
+    std::vector<std::string> coefficients;
     std::function<SubModel(const ModelCoefficients&)> make;
 };
 
@@ -107,8 +109,7 @@ struct SubModelEntry {
 [[nodiscard]] std::vector<SubModelEntry<RollingModel>> rollingModels();
 
 // Builds each slot by name; an unknown name throws std::invalid_argument with the sorted valid
-// names. Coefficients used: restitution (restitution), normalDampingRate and
-// tangentialDampingRate (viscousReducedMass), friction (mindlin), rollingFriction (constantTorque).
+// names. The coefficients used are those the selected entries declare.
 [[nodiscard]] ContactModel makeContactModel(const ContactModelSelection& selection,
                                             const ModelCoefficients& coefficients);
 

@@ -98,7 +98,7 @@ ExplicitSolver::ExplicitSolver(const mesh::HexMesh& mesh, const Material& materi
     state_.eigenstrainSensitivity.assign(nElements, 0.0);
     state_.previousEigenstrain.assign(nElements, 0.0);
     internalForce_ = NodalVectors(nNodes);
-    couplingForce_ = NodalVectors(nNodes);
+    nextStepLoads_ = NodalVectors(nNodes);
     externalForce_ = NodalVectors(nNodes);
     results_.resize(nElements);
 }
@@ -386,9 +386,9 @@ void ExplicitSolver::computeInternalForces(const NodalVectors& x, const NodalVec
 
 void ExplicitSolver::assembleExternalForces(double time)
 {
-    externalForce_.x = couplingForce_.x;
-    externalForce_.y = couplingForce_.y;
-    externalForce_.z = couplingForce_.z;
+    externalForce_.x = nextStepLoads_.x;
+    externalForce_.y = nextStepLoads_.y;
+    externalForce_.z = nextStepLoads_.z;
     for (const auto& load : loads_) {
         const double factor = load.factor ? load.factor(time) : 1.0;
         for (std::size_t k = 0; k < load.nodes.size(); ++k) externalForce_.add(load.nodes[k], factor * load.forces[k]);

@@ -7,7 +7,7 @@
 //   fem.fixNodes(mesh.nodesOf("fixed"));
 //   fem.tieRigidBody(mesh.nodesOf("tip"), RigidBodyProperties::box(7800, size, centre));
 //   fem.addEigenstrain(membraneElements, paperShrinkage(1.0));
-//   for (...) { add particle reactions into fem.externalForces(); fem.step(dt); read fem.positions(); }
+//   for (...) { add particle reactions into fem.nextStepLoads(); fem.step(dt); read fem.positions(); }
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -114,8 +114,10 @@ public:
     void addEigenstrain(std::span<const std::int32_t> elements, const EigenstrainHistory& history);
 
     // --- the step ---
-    // Forces added by the coupling before a step; consumed and reset to zero by step().
-    NodalVectors& externalForces() { return couplingForce_; }
+    // Loads a caller adds for the next step only (the coupling: the particles' mean contact
+    // reactions over its DEM sub-steps); step() adds its own loads and pressures to them, then
+    // clears them.
+    NodalVectors& nextStepLoads() { return nextStepLoads_; }
     // Advance from t_n to t_n + dt. Throws InvertedElementError or InstabilityError.
     void step(double dt);
 
@@ -290,7 +292,7 @@ private:
     std::vector<double> elementEigenstrain_;
 
     SolverState state_;
-    NodalVectors internalForce_, couplingForce_, externalForce_, dampingForce_;
+    NodalVectors internalForce_, nextStepLoads_, externalForce_, dampingForce_;
     double bodyDissipation_ = 0, bodyOutOfBalance_ = 0, bodyExternal_ = 0, bodyStiffnessQuotient_ = 0, bodyMassQuotient_ = 0;   // per-step scratch of advanceRigidBodies
     ElementResults results_;
     double energyFloor_ = 0;

@@ -405,7 +405,7 @@ void ExplicitSolver::step(double dt)
     state_.previousStep = dt;
     state_.time = t + dt;
     ++state_.stepCount;
-    couplingForce_.setZero();
+    nextStepLoads_.setZero();
     checkEnergy(dt);
 }
 

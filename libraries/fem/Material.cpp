@@ -1,8 +1,8 @@
 #include "fem/Material.hpp"
 
-#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -21,17 +21,6 @@ void requirePoisson(double poisson)
     if (!(poisson > -1.0 && poisson < 0.5))
         throw std::invalid_argument("Poisson's ratio must lie in (-1, 0.5), got " + std::to_string(poisson));
 }
-
-double take(std::map<std::string, double>& left, const std::string& key, std::string_view model)
-{
-    const auto it = left.find(key);
-    if (it == left.end()) throw std::invalid_argument(std::string(model) + ": missing coefficient '" + key + "'");
-    const double value = it->second;
-    left.erase(it);
-    return value;
-}
-
-constexpr std::array<std::string_view, 2> kMaterialNames{"neoHookean", "stVenantKirchhoff"};
 
 } // namespace
 
@@ -98,34 +87,5 @@ SmallStrainModuli smallStrainModuli(const Material& material)
         },
         material);
 }
-
-Material makeMaterial(std::string_view name, const std::map<std::string, double>& coefficients)
-{
-    auto left = coefficients;
-    Material material;
-    if (name == "neoHookean") {
-        const double mu = take(left, "mu", name);
-        if (left.count("K")) {
-            const double K = take(left, "K", name);
-            requirePositive(mu, "shear modulus");
-            requirePositive(K, "bulk modulus");
-            material = NeoHookean{mu, K};
-        } else {
-            material = NeoHookean::fromShearAndPoisson(mu, take(left, "nu", name));
-        }
-    } else if (name == "stVenantKirchhoff") {
-        const double E = take(left, "E", name);
-        material = StVenantKirchhoff::fromYoungAndPoisson(E, take(left, "nu", name));
-    } else {
-        std::string valid;
-        for (auto n : kMaterialNames) valid.append(" ").append(n);
-        throw std::invalid_argument("unknown material '" + std::string(name) + "'; valid names:" + valid);
-    }
-    if (!left.empty())
-        throw std::invalid_argument(std::string(name) + ": unknown coefficient '" + left.begin()->first + "'");
-    return material;
-}
-
-std::span<const std::string_view> materialNames() { return kMaterialNames; }
 
 } // namespace softgrain::fem

@@ -2,9 +2,6 @@
 // Hyperelastic materials for the membrane, selected by name. Each returns the first
 // Piola-Kirchhoff stress P(F) and the strain energy per reference volume W(F), because the
 // total-Lagrangian element integrates P over the reference volume and the energy account needs W.
-#include <map>
-#include <span>
-#include <string>
 #include <string_view>
 #include <variant>
 
@@ -51,10 +48,17 @@ struct SmallStrainModuli {
 };
 SmallStrainModuli smallStrainModuli(const Material& material);
 
-// Selection by name with the coefficients beside it, e.g. ("neoHookean", {mu, K} or {mu, nu}),
-// ("stVenantKirchhoff", {E, nu}). Unknown names or missing/extra coefficients throw
-// std::invalid_argument listing the valid choices.
-Material makeMaterial(std::string_view name, const std::map<std::string, double>& coefficients);
-std::span<const std::string_view> materialNames();
+// The materials by name, as a case names them (constant/materialProperties membrane/model,
+// membraneSolverDict material; core::selectByName), each with the two coefficients it reads from
+// the sub-dictionary named after it: a modulus (> 0) and Poisson's ratio (in (-1, 0.5]).
+struct MaterialModelEntry {
+    std::string_view name;
+    std::string_view modulus;   // the coefficient's keyword
+    Material (*make)(double modulus, double poissonRatio);
+};
+inline constexpr MaterialModelEntry kMaterialModels[] = {
+    {"neoHookean", "shearModulus", [](double mu, double nu) -> Material { return NeoHookean::fromShearAndPoisson(mu, nu); }},
+    {"stVenantKirchhoff", "youngsModulus", [](double e, double nu) -> Material { return StVenantKirchhoff::fromYoungAndPoisson(e, nu); }},
+};
 
 } // namespace softgrain::fem

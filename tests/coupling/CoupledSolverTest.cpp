@@ -157,7 +157,6 @@ TEST(CoupledSolver, StiffPlateReboundsLikeARigidWall)
 {
     const auto plate = mesh::boxMesh({-0.02, -0.02, 0.0}, {0.04, 0.04, 0.01}, {4, 4, 2});
     auto s = baseSettings(1.0, 0.0, -1e-9, 1.0);
-    s.membrane.materialModel = "stVenantKirchhoff";
     s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(2.0e11, 0.3);
     s.membrane.density = 7800;
     s.membrane.contactYoungsModulus = 2.0e11;

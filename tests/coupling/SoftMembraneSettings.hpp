@@ -14,7 +14,6 @@ inline coupling::CaseSettings softMembraneSettings(double restitution = 0.5, dou
 {
     coupling::CaseSettings s;
     s.messages = core::Messages::quiet();   // tests print their own findings only
-    s.membrane.materialModel = "neoHookean";
     s.membrane.material = fem::NeoHookean::fromShearAndPoisson(48100, 0.48);
     s.membrane.density = 950;
     const auto moduli = fem::smallStrainModuli(s.membrane.material);
@@ -40,7 +39,6 @@ inline coupling::CaseSettings softMembraneSettings(double restitution = 0.5, dou
 inline coupling::CaseSettings tungstenOnPlateSettings(double E)
 {
     auto s = softMembraneSettings(0.5, 0.5);
-    s.membrane.materialModel = "stVenantKirchhoff";
     s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(E, 0.3);
     s.membrane.contactYoungsModulus = E;
     s.membrane.contactPoissonRatio = 0.3;

@@ -293,7 +293,6 @@ std::optional<std::string> pressedPlate(const std::string& model)
 {
     auto s = plateSettings();
     const double young = 0.1424e6;
-    s.membrane.materialModel = model;
     if (model == "stVenantKirchhoff") s.membrane.material = fem::StVenantKirchhoff::fromYoungAndPoisson(young, 0.48);
     s.control.quasiStatic.membraneDamping = 200;
     coupling::CoupledSolver solver(s, plate(), dem::ParticleData{});

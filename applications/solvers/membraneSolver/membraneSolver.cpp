@@ -19,7 +19,10 @@
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
 #include "core/InputError.hpp"
+#include "core/Messages.hpp"
+#include "core/Selection.hpp"
 #include "fem/ExplicitSolver.hpp"
+#include "fem/MaterialInput.hpp"
 #include "mesh/BoxMesh.hpp"
 #include "mesh/MshReader.hpp"
 
@@ -37,22 +40,6 @@ mesh::HexMesh readMesh(const core::Dictionary& dict, const core::Case& theCase)
     return mesh::boxMesh(box.get<Eigen::Vector3d>("origin"), box.get<Eigen::Vector3d>("size"), {cells[0], cells[1], cells[2]});
 }
 
-fem::Material readMaterial(const core::Dictionary& dict)
-{
-    std::vector<std::string> names;
-    for (auto n : fem::materialNames()) names.emplace_back(n);
-    const std::string name = dict.getChoice("material", names);
-    const auto& coefficients = dict.subDict(name);
-    std::map<std::string, double> values;
-    for (const auto& key : coefficients.keywords()) values[key] = coefficients.get<double>(key);
-    std::printf("Selecting material %s\n", name.c_str());
-    try {
-        return fem::makeMaterial(name, values);
-    } catch (const std::invalid_argument& e) {
-        throw dict.error(name, e.what());
-    }
-}
-
 } // namespace
 
 int main(int argc, char* argv[])
@@ -68,15 +55,13 @@ int main(int argc, char* argv[])
         std::printf("Mesh: %zu hexahedra, %zu nodes\n", mesh.hexes.size(), mesh.nodes.size());
         fem::SolverOptions options;
         options.density = dict.getPositive("density");
-        std::vector<std::string> formulations;
-        for (const auto& entry : fem::kFormulations) formulations.emplace_back(entry.name);
-        options.formulation = fem::formulationByName(dict.getChoiceOrDefault("formulation", formulations, "onePointHourglass"));
-        std::printf("Selecting element formulation %s\n", std::string(fem::nameOf(options.formulation)).c_str());
+        const core::Messages messages = core::Messages::standard();
+        options.formulation = core::selectByName(dict, "formulation", "element formulation", fem::kFormulations, messages, "onePointHourglass").formulation;
         const std::vector<std::string> relaxations{"adaptive", "kinetic", "none"};
         const std::string relaxation = dict.getChoiceOrDefault("relaxation", relaxations, "adaptive");
         options.adaptiveDamping = relaxation == "adaptive";
         options.kineticDamping = relaxation == "kinetic";
-        fem::ExplicitSolver solver(mesh, readMaterial(dict), options);
+        fem::ExplicitSolver solver(mesh, fem::readMaterial(dict, "material", messages), options);
 
         // 2. Boundary conditions and loads.
         for (const auto& group : dict.get<std::vector<std::string>>("fixedFaces")) solver.fixNodes(mesh.nodesOf(group));

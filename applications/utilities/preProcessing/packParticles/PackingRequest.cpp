@@ -1,3 +1,4 @@
+#include "core/Selection.hpp"
 #include "core/Suggest.hpp"
 #include "PackingRequest.hpp"
 
@@ -136,8 +137,12 @@ PackingRequest readPackingRequest(const core::Dictionary& dict, const dem::Mater
     }
 
     const auto& s = dict.subDict("settling");
-    static const std::vector<std::string> modes{"compression", "gravity"};
-    r.settling.mode = s.getChoice("mode", modes) == "gravity" ? SettlingMode::gravity : SettlingMode::compression;
+    struct SettlingModeEntry {
+        std::string_view name;
+        SettlingMode mode;
+    };
+    static constexpr SettlingModeEntry kSettlingModes[] = {{"compression", SettlingMode::compression}, {"gravity", SettlingMode::gravity}};
+    r.settling.mode = core::selectByName(s, "mode", "settling", kSettlingModes, core::Messages::standard()).mode;
     if (r.settling.mode == SettlingMode::gravity) {
         const Eigen::Vector3d g = s.get<Eigen::Vector3d>("gravity");
         r.settling.gravity = {g.x(), g.y(), g.z()};

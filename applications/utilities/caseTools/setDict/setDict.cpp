@@ -3,18 +3,59 @@
 // Description
 //     Scripts (tutorials' Allrun in test mode, parameter sweeps) change dictionaries with this
 //     rather than with sed: the file is parsed, the entry replaced (or added), and the file
-//     written back atomically in canonical form. Sub-dictionary entries are addressed by a path,
-//     e.g. quasiStatic/membraneDamping. Without -set it prints the entry's value; -remove
-//     deletes the entry.
+//     written back atomically. An existing one-line entry of the file itself has its value
+//     replaced in the file's own text, so that comments and layout stay; the result must parse
+//     to the dictionary with the entry set, else (and for a new entry, a list over several lines,
+//     a file with an #include, -remove) the file is written in canonical form, without comments
+//     and with the included entries written into it. Sub-dictionary entries are addressed by a path, e.g. quasiStatic/membraneDamping.
+//     Without -set it prints the entry's value; -remove deletes the entry.
 //
 // Usage
 //     setDict [-case DIR] -dict system/controlDict -entry quasiStatic/membraneDamping [-set VALUE | -remove]
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <regex>
+#include <sstream>
 
 #include "core/Application.hpp"
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 
 using namespace softgrain;
+
+namespace {
+
+// The file's text with keyword's value on line `line` (1-based) replaced by value, if that line
+// holds `keyword <value>;` before any comment.
+std::optional<std::string> withValueReplaced(const std::string& text, int line, const std::string& keyword, const std::string& value)
+{
+    std::size_t begin = 0;
+    for (int l = 1; l < line; ++l) {
+        begin = text.find('\n', begin);
+        if (begin == std::string::npos) return std::nullopt;
+        ++begin;
+    }
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    std::string code = text.substr(begin, end - begin);
+    if (const auto comment = code.find("//"); comment != std::string::npos) code.resize(comment);
+    const std::regex entry("(^|[\\s{;])" + std::regex_replace(keyword, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                           R"((\s+)([^;{}]*[^;{}\s])\s*;)");
+    std::smatch match;
+    if (!std::regex_search(code, match, entry)) return std::nullopt;
+    const std::size_t valueStart = begin + static_cast<std::size_t>(match.position(3));
+    return text.substr(0, valueStart) + value + text.substr(valueStart + static_cast<std::size_t>(match.length(3)));
+}
+
+std::string readText(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -58,10 +99,29 @@ int main(int argc, char* argv[])
             }
             return 0;
         }
+        std::optional<core::SourceLocation> where;
+        if (scope->found(keyword) && !scope->entry(keyword).isDict()) where = scope->entry(keyword).where;
         scope->set(keyword, args.get("set"));
-        const std::string object = file.filename().string();
-        dict.writeFile(file, object);
-        std::cout << "Set " << path << " = " << args.get("set") << " in " << file.string() << '\n';
+        // In place where the entry is one line of this file and the edit parses to the same
+        // dictionary as the canonical form; else the canonical form.
+        std::optional<std::string> text;
+        // A file with an #include keeps the canonical rewrite, which writes the included entries
+        // into it: cases are copied (caseSweep) without the files they include.
+        if (where && where->file == file.string()) {
+            const std::string original = readText(file);
+            if (original.find("#include") == std::string::npos) text = withValueReplaced(original, where->line, keyword, args.get("set"));
+        }
+        bool inPlace = false;
+        if (text) {
+            try {
+                inPlace = core::Dictionary::parse(*text, file.string()).toString() == dict.toString();
+            } catch (const core::InputError&) {
+                inPlace = false;
+            }
+        }
+        if (inPlace) core::writeFileAtomically(file, *text);
+        else dict.writeFile(file, file.filename().string());
+        std::cout << "Set " << path << " = " << args.get("set") << " in " << file.string() << (inPlace ? "" : " (rewritten in canonical form)") << '\n';
         return 0;
     });
 }

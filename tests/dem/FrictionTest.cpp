@@ -20,15 +20,13 @@ struct Rebound {
     double angularSpeed = 0.0;    // about the axis that rolling would turn
 };
 
-// An elastic (e = 1) sphere hits a plane at speed v and incidence angle theta from the normal,
-// without initial spin (Chung & Ooi 2011, Test 6 style: constant speed, varying angle).
-Rebound obliqueImpact(double incidenceDegrees, double friction)
+// An elastic (e = 1) sphere without spin hits a plane with normal speed vn and tangential speed
+// vt (along +x), at a step of a thousandth of its Hertz contact time; its state after the contact.
+Rebound sphereOffAPlane(double vn, double vt, double friction)
 {
     const Material material = test::particleMaterial();
     const MaterialTable materials{material};
-    const double radius = 2e-3, speed = 1.0;
-    const double theta = incidenceDegrees * M_PI / 180.0;
-    const double vn = speed * std::cos(theta), vt = speed * std::sin(theta);
+    const double radius = 2e-3;
     ParticleData particles;
     const double mass = material.density * 4.0 / 3.0 * M_PI * radius * radius * radius;
     const double tc = hertzContactTime(mass, radius, pairElasticity(material, material).effectiveModulus, vn);
@@ -47,6 +45,14 @@ Rebound obliqueImpact(double incidenceDegrees, double friction)
     EXPECT_TRUE(touched);
     // Friction against +x sliding acts at the bottom point and spins the sphere about +y.
     return {sim.particles().vx[0], sim.particles().wy[0]};
+}
+
+// At speed 1 m/s and incidence angle theta from the normal (Chung & Ooi 2011, Test 6 style:
+// constant speed, varying angle).
+Rebound obliqueImpact(double incidenceDegrees, double friction)
+{
+    const double theta = incidenceDegrees * M_PI / 180.0;
+    return sphereOffAPlane(std::cos(theta), std::sin(theta), friction);
 }
 
 // The oblique impact of Maw, Barber & Fawcett (1976) in their normalised form: an elastic sphere
@@ -95,28 +101,13 @@ double reducedImpactRecoil(double psi1, double friction)
     return (centreSpeed - radius * spin) / (friction * 2.0 * vn);
 }
 
-// The library's sphere on a plane wall at the same psi1 (its own step, a thousandth of the contact
-// time): psi2 from the centre's speed and spin after the contact, V_t = v_x - R w_y.
+// The library's sphere on a plane wall at the same psi1: psi2 from the centre's speed and spin
+// after the contact, V_t = v_x - R w_y.
 double simulatedRecoil(double psi1, double friction)
 {
-    const Material material = test::particleMaterial();
-    const MaterialTable materials{material};
-    const double radius = 2e-3, vn = 1.0, vt = psi1 * friction * 2.0 * vn;
-    ParticleData particles;
-    const double mass = material.density * 4.0 / 3.0 * M_PI * radius * radius * radius;
-    const double dt = hertzContactTime(mass, radius, pairElasticity(material, material).effectiveModulus, vn) / 1000.0;
-    particles.addSphere({0.0, 0.0, radius + 2.0 * vn * dt}, radius, 0, materials, 0, {vt, 0.0, -vn});
-    DemSimulation sim(particles, materials, test::hertzMindlin(1.0, friction), {dt, 0.1 * radius, {}});
-    sim.addPlaneWall(PlaneWall({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0));
-    bool touched = false;
-    for (int step = 0; step < 20000; ++step) {
-        sim.step();
-        const bool inContact = sim.particles().z[0] < radius;
-        touched = touched || inContact;
-        if (touched && !inContact) break;
-    }
-    EXPECT_TRUE(touched);
-    return (sim.particles().vx[0] - radius * sim.particles().wy[0]) / (friction * 2.0 * vn);
+    const double radius = 2e-3, vn = 1.0;
+    const Rebound r = sphereOffAPlane(vn, psi1 * friction * 2.0 * vn, friction);
+    return (r.tangentialSpeed - radius * r.angularSpeed) / (friction * 2.0 * vn);
 }
 
 // Measured, |psi2 - reference| over the curve: at most 1.2e-5 (psi2 from -0.76 to +2.5);

@@ -164,6 +164,18 @@ def sigterm_restart(apps: dict, work: Path) -> None:
     check_complete(case, latest, 16)
 
 
+def twin_cases(apps: dict, prefix: Path, end_time: str, write_interval: str, *edits) -> dict:
+    """Two copies of one case, "uninterrupted" and "restarted" (prefix-uninterrupted, ...), each edited alike."""
+    cases = {}
+    for name in ("uninterrupted", "restarted"):
+        case = prefix.parent / (prefix.name + "-" + name)
+        make_case(apps, case, end_time, write_interval)
+        for edit in edits:
+            edit(case)
+        cases[name] = case
+    return cases
+
+
 def check_same_last_directory(straight: Path, restarted: Path) -> None:
     """Both runs end in the same time directory, every file of it with the same bytes."""
     last = time_directories(straight)[-1]
@@ -175,13 +187,9 @@ def check_same_last_directory(straight: Path, restarted: Path) -> None:
 
 
 def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
-    cases = {}
-    for name in ("uninterrupted", "restarted"):
-        case = work / ("restartMatches-" + name)
-        make_case(apps, case, "0.03", "0.015")
-        # A fast ramp, so that the membrane's stable step falls (and is recalibrated) before 0.015 s.
-        rel.set_value("constant/actuationProperties", "actuationTime", "0.02")(case)
-        cases[name] = case
+    # A fast ramp, so that the membrane's stable step falls (and is recalibrated) before 0.015 s.
+    cases = twin_cases(apps, work / "restartMatches", "0.03", "0.015",
+                       rel.set_value("constant/actuationProperties", "actuationTime", "0.02"))
     straight = run_solver(apps, "-case", str(cases["uninterrupted"]))
     print(straight.stdout[-1500:], straight.stderr)
     check(straight.returncode == 0, f"uninterrupted run: exit status 0 (got {straight.returncode})")
@@ -202,18 +210,14 @@ def restart_matches_uninterrupted(apps: dict, work: Path) -> None:
 
 
 def restart_during_hold(apps: dict, work: Path) -> None:
-    cases = {}
-    for name in ("uninterrupted", "restarted"):
-        case = work / ("restartDuringHold-" + name)
-        make_case(apps, case, "0.002", "0.001")
-        # The actuation done by endTime, then held past it by a tolerance no run reaches, to
-        # endTime + maxHoldTime.
-        rel.set_value("constant/actuationProperties", "actuationTime", "0.0015")(case)
-        rel.set_value("constant/actuationProperties", "T1", "301")(case)   # -0.01: fast yet stable
-        rel.set_value(rel.CONTROL, "hold", "yes")(case)
-        rel.set_value(rel.CONTROL, "tolerance", "1e-30")(case)
-        rel.set_value(rel.CONTROL, "maxHoldTime", "0.002")(case)
-        cases[name] = case
+    # The actuation done by endTime, then held past it by a tolerance no run reaches, to
+    # endTime + maxHoldTime.
+    cases = twin_cases(apps, work / "restartDuringHold", "0.002", "0.001",
+                       rel.set_value("constant/actuationProperties", "actuationTime", "0.0015"),
+                       rel.set_value("constant/actuationProperties", "T1", "301"),   # -0.01: fast yet stable
+                       rel.set_value(rel.CONTROL, "hold", "yes"),
+                       rel.set_value(rel.CONTROL, "tolerance", "1e-30"),
+                       rel.set_value(rel.CONTROL, "maxHoldTime", "0.002"))
     straight = run_solver(apps, "-case", str(cases["uninterrupted"]))
     print(straight.stdout[-1500:], straight.stderr)
     check(straight.returncode == 0, f"uninterrupted run: exit status 0 (got {straight.returncode})")

@@ -101,6 +101,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     dem_->setVelocityDrag(settings_.control.quasiStatic.particleDamping);
     membraneWall_ = std::make_unique<MembraneWall>(mesh_, chamberGroups_, membraneMaterial);
     wallIndex_ = dem_->addTriangulatedWall(membraneWall_->makeWall(*fem_));
+    contactReaction_ = std::make_unique<ContactReaction>(membraneWall_->meshNodes());
     // Over the membrane's whole boundary, not only the particles' walls: a curl or a fold can
     // bring any two parts of it together.
     fem::SelfContactOptions selfContact;
@@ -287,16 +288,15 @@ void CoupledSolver::advanceCycle(double femStep)
     auto& wall = dem_->triangulatedWall(wallIndex_);
     // 1. The wall takes the membrane's current surface.
     membraneWall_->updateWall(wall, *fem_);
-    // 2. DEM sub-steps against it. Velocity Verlet changes a particle's half-step momentum by
-    //    dt times the force at the start of each step, so that force's reaction is the one summed:
-    //    the membrane then receives exactly the impulse the particles lose.
+    // 2. DEM sub-steps against it, each adding the reaction of the forces it starts from
+    //    (ContactReaction: the impulse the particles lose is the one the membrane receives).
     for (int s = 0; s < steps_.subCycles; ++s) {
-        membraneWall_->accumulate(wall);
+        contactReaction_->addSubStep(wall);
         dem_->step(); // with the quasi-static drag on the particles (setVelocityDrag)
     }
     demStepsTaken_ += steps_.subCycles;
     // 3. Their mean reaction loads the membrane.
-    membraneWall_->applyTo(*fem_);
+    contactReaction_->loadMembrane(*fem_);
     // 4. One FEM step.
     fem_->step(femStep);
     // Every cycle, not with the other health checks: a collapsing cell inverts within a few

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "coupling/CaseSettings.hpp"
+#include "coupling/ContactReaction.hpp"
 #include "coupling/MembraneWall.hpp"
 #include "dem/DemSimulation.hpp"
 #include "fem/ExplicitSolver.hpp"
@@ -150,6 +151,7 @@ private:
     std::unique_ptr<fem::ExplicitSolver> fem_;
     std::unique_ptr<dem::DemSimulation> dem_;
     std::unique_ptr<MembraneWall> membraneWall_;
+    std::unique_ptr<ContactReaction> contactReaction_;   // the coupling force of the current cycle
     std::unique_ptr<fem::SurfaceSelfContact> selfContact_;
     std::size_t wallIndex_ = 0;
     std::optional<std::size_t> endBoard_;

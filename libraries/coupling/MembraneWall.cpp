@@ -1,6 +1,5 @@
 #include "coupling/MembraneWall.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -27,7 +26,7 @@ MembraneWall::MembraneWall(const mesh::HexMesh& mesh, const std::vector<std::str
         }
     }
     const std::size_t n = meshNode_.size();
-    for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &sumFx_, &sumFy_, &sumFz_}) v->assign(n, 0.0);
+    for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         x_[i] = mesh.nodes.x[meshNode_[i]];
         y_[i] = mesh.nodes.y[meshNode_[i]];
@@ -59,34 +58,6 @@ void MembraneWall::updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSo
     }
     wall.setNodePositions(x_, y_, z_);
     wall.setNodeVelocities(vx_, vy_, vz_);
-}
-
-void MembraneWall::accumulate(const dem::TriangulatedWall& wall)
-{
-    const auto fx = wall.nodeForceX(), fy = wall.nodeForceY(), fz = wall.nodeForceZ();
-    for (std::size_t i = 0; i < meshNode_.size(); ++i) {
-        sumFx_[i] += fx[i];
-        sumFy_[i] += fy[i];
-        sumFz_[i] += fz[i];
-    }
-    ++steps_;
-}
-
-void MembraneWall::applyTo(fem::ExplicitSolver& fem)
-{
-    if (steps_ == 0) return;
-    auto& f = fem.nextStepLoads();
-    const double mean = 1.0 / steps_;
-    for (std::size_t i = 0; i < meshNode_.size(); ++i) {
-        const auto n = static_cast<std::size_t>(meshNode_[i]);
-        f.x[n] += sumFx_[i] * mean;
-        f.y[n] += sumFy_[i] * mean;
-        f.z[n] += sumFz_[i] * mean;
-    }
-    std::fill(sumFx_.begin(), sumFx_.end(), 0.0);
-    std::fill(sumFy_.begin(), sumFy_.end(), 0.0);
-    std::fill(sumFz_.begin(), sumFz_.end(), 0.0);
-    steps_ = 0;
 }
 
 } // namespace softgrain::coupling

@@ -1,7 +1,7 @@
 #pragma once
 // The membrane's cavity surfaces as the particles see them: a DEM triangulated wall over the
-// nodes of the chamber face groups, moved to the deformed FE positions every coupling step, and
-// the way back: the wall's node reactions, averaged over the DEM sub-steps, as FE nodal loads.
+// nodes of the chamber face groups, moved to the deformed FE positions every coupling step. The
+// way back, the wall's node reactions as the membrane's loads, is ContactReaction's.
 //
 // Each quad face is split into two triangles. A contact's reaction goes to the triangle's three
 // nodes with the contact point's barycentric weights, equal and opposite to the particle's force:
@@ -25,10 +25,6 @@ public:
     dem::TriangulatedWall makeWall(const fem::ExplicitSolver& fem) const;
     // Stage 1 of a coupling cycle: the wall takes the FE surface's positions and velocities.
     void updateWall(dem::TriangulatedWall& wall, const fem::ExplicitSolver& fem);
-    // Before each DEM sub-step: add the reactions of the forces that step starts from.
-    void accumulate(const dem::TriangulatedWall& wall);
-    // Stage 3: the mean reaction of the sub-steps goes into the FE external forces; resets.
-    void applyTo(fem::ExplicitSolver& fem);
 
     std::span<const std::int32_t> meshNodes() const { return meshNode_; }
     std::size_t triangleCount() const { return triangles_.size(); }
@@ -37,8 +33,6 @@ private:
     std::vector<std::int32_t> meshNode_;          // wall node -> mesh node
     std::vector<std::array<int, 3>> triangles_;   // over wall nodes
     std::vector<double> x_, y_, z_, vx_, vy_, vz_;
-    std::vector<double> sumFx_, sumFy_, sumFz_;
-    int steps_ = 0;
     int material_;
 };
 

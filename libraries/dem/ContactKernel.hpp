@@ -110,6 +110,23 @@ template <class Damping, class Tangential, class Rolling>
     return r;
 }
 
+// The sub-models of one sweep bound to the time the tangential springs advance over (the step's
+// dt in a step's force pass, 0 in an evaluation outside a step): what the pair and the wall
+// contacts of the sweep call.
+template <class Damping, class Tangential, class Rolling>
+struct BoundContactLaw {
+    Damping damping;
+    Tangential tangential;
+    Rolling rolling;
+    double springStep = 0.0;
+
+    [[gnu::always_inline]] inline ContactResponse operator()(const PairElasticity& elasticity, const ContactPoint& c,
+                                                             Vec3& shear) const
+    {
+        return hertzMindlin(damping, tangential, rolling, elasticity, c, shear, springStep);
+    }
+};
+
 // Calls body(damping, tangential, rolling) with the concrete sub-models held by the model.
 template <class Body>
 decltype(auto) withSubModels(const ContactModel& model, Body&& body)

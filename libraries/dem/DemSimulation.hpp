@@ -51,6 +51,9 @@ struct DemSettings {
     std::size_t minimumParticlesForThreads = 2000;
 };
 
+template <class Damping, class Tangential, class Rolling>
+class ForceSweep; // ForceSweep.cpp: one evaluation's sweep, stage by stage
+
 class DemSimulation {
 public:
     DemSimulation(ParticleData particles, MaterialTable materials, ContactModel model, DemSettings settings);
@@ -134,6 +137,8 @@ public:
     [[nodiscard]] ForceBalance forceBalance() const;
 
 private:
+    template <class Damping, class Tangential, class Rolling>
+    friend class ForceSweep;
     // Calls visit(i, j, elasticity, effectiveRadius, overlap) for every touching pair (j: the
     // other particle) and every particle touching a wall (j: std::nullopt), from the current
     // positions: the elastic normal (Hertz) contacts that contactElasticEnergy and forceBalance

@@ -17,11 +17,13 @@
 
 #include "dem/ContactKernel.hpp"
 #include "dem/PairContact.hpp"
+#include "dem/WallContactResponse.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <bit>
+#include <cstdint>
 #include <cmath>
 #include <span>
 
@@ -68,9 +70,203 @@ std::pair<std::size_t, std::size_t> DemSimulation::sweepBlock(std::size_t thread
     return {n * thread / threads, n * (thread + 1) / threads};
 }
 
+// The sweep of one evaluation, for one set of contact sub-models: each stage below is a function
+// named for what it does; runBlock strings them together for one thread's block of rows.
+template <class Damping, class Tangential, class Rolling>
+class ForceSweep {
+public:
+    ForceSweep(DemSimulation& dem, const Damping& damping, const Tangential& tangential, const Rolling& rolling,
+               bool halfKickAfterwards)
+        : dem_(dem), springStep_(halfKickAfterwards ? dem.settings_.timeStep : 0.0),
+          pairContact_(dem.sweep_, dem.elasticity_, damping, tangential, rolling, springStep_),
+          wallContact_(dem.elasticity_, damping, tangential, rolling, springStep_),
+          rowStart_(dem.neighbours_.rowStart()), partner_(dem.neighbours_.partner()),
+          history_(dem.neighbours_.contactHistory()), load_(dem.sweep_.load), motion_(dem.sweep_.motion),
+          inertia_(dem.particles_.inertia), halfKickAfterwards_(halfKickAfterwards),
+          halfStep_(0.5 * dem.settings_.timeStep), gravity_(dem.settings_.gravity),
+          // The drag of setVelocityDrag, applied with the second half-kick (1: none).
+          drag_(dem.velocityDrag_ > 0.0 ? std::exp(-dem.velocityDrag_ * dem.settings_.timeStep) : 1.0)
+    {
+    }
+
+    // Thread `thread`'s share of the sweep in a team of `threads` (called inside the parallel
+    // region: it holds the team's one barrier).
+    void runBlock(std::size_t thread, std::size_t threads)
+    {
+        // Any split gives the same sums (see the top of this file).
+        const auto [begin, end] = dem_.sweepBlock(thread, threads);
+        WallContactScratch& scratch = dem_.scratch_[thread];
+        if (threads > 1 && begin > 0)
+            crossPairsInto(begin, end);
+        // Rows before the first one with a partner in a later block read no cross pair, so they
+        // run before the barrier: the thread that owns them does not wait while the next block's
+        // thread computes the cross pairs.
+        const std::size_t firstCrossRow = threads > 1 ? firstRowWithLaterPartner(begin, end) : end;
+        sweepRows(begin, firstCrossRow, end, scratch);
+        if (threads > 1) {
+#pragma omp barrier
+        }
+        sweepRows(firstCrossRow, end, end, scratch);
+    }
+
+private:
+    // The pairs (first, j) of earlier blocks' rows whose second particle j is in this block,
+    // computed here and put at the front of j's chain; the row's owner reads them after the
+    // barrier (crossPairs_, their springs included).
+    void crossPairsInto(std::size_t begin, std::size_t end)
+    {
+        const auto transposedStart = dem_.neighbours_.transposedStart();
+        const auto transposedPair = dem_.neighbours_.transposedPair();
+        const auto transposedFirst = dem_.neighbours_.transposedFirst();
+        for (std::size_t j = begin; j < end; ++j) {
+            PackedLoad sum;
+            for (std::size_t t = transposedStart[j]; t < transposedStart[j + 1]; ++t) {
+                const auto first = static_cast<std::size_t>(transposedFirst[t]);
+                if (first >= begin)
+                    break; // the rest are this block's own rows (increasing first)
+                const std::size_t k = transposedPair[t];
+                DemSimulation::CrossPair& c = dem_.crossPairs_[k];
+                c.shear = history_[k]; // the row's owner stores it after the barrier
+                c.touching = pairContact_(pairContact_.row(first), j, c.shear, c.result);
+                if (c.touching) {
+                    sum.force -= c.result.force;
+                    sum.torque += c.result.torqueSecond;
+                }
+            }
+            load_[j] = sum;
+        }
+    }
+
+    // The first row of [begin, end) with a partner beyond end (rows are sorted by partner: a
+    // row's last partner is its largest); end if none.
+    [[nodiscard]] std::size_t firstRowWithLaterPartner(std::size_t begin, std::size_t end) const
+    {
+        for (std::size_t i = begin; i < end; ++i)
+            if (rowStart_[i + 1] > rowStart_[i] && static_cast<std::size_t>(partner_[rowStart_[i + 1] - 1]) >= end)
+                return i;
+        return end;
+    }
+
+    // Rows [from, to) of a block ending at blockEnd: each particle's pairs, walls and half-kick.
+    void sweepRows(std::size_t from, std::size_t to, std::size_t blockEnd, WallContactScratch& scratch)
+    {
+        for (std::size_t i = from; i < to; ++i) {
+            const RowParticle a = pairContact_.row(i);
+            PackedLoad sum = rowPairs(i, a, blockEnd);
+            planeContacts(i, a, sum);
+            membraneContacts(i, a, sum, scratch);
+            // The packed records hold the state (no later row reads particle i); ParticleData
+            // is written from them when asked (syncParticles).
+            load_[i] = sum;
+            if (halfKickAfterwards_)
+                secondHalfKick(i, a, sum);
+        }
+    }
+
+    // Particle i's load from the rows before it, plus its own row's pairs (each also added,
+    // with the opposite sign, to its partner); the cross pairs were computed by their partner's
+    // thread.
+    [[gnu::always_inline]] inline PackedLoad rowPairs(std::size_t i, const RowParticle& a, std::size_t blockEnd)
+    {
+        PackedLoad sum = load_[i];
+        for (std::size_t k = rowStart_[i]; k < rowStart_[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(partner_[k]);
+            if (j >= blockEnd) {
+                const DemSimulation::CrossPair& c = dem_.crossPairs_[k];
+                history_[k] = c.shear;
+                if (c.touching) {
+                    sum.force += c.result.force;
+                    sum.torque += c.result.torqueFirst;
+                }
+                continue;
+            }
+            PairResult r;
+            if (!pairContact_(a, j, history_[k], r))
+                continue;
+            sum.force += r.force;
+            sum.torque += r.torqueFirst;
+            load_[j].force -= r.force;
+            load_[j].torque += r.torqueSecond;
+        }
+        return sum;
+    }
+
+    // The planes within reach at the last rebuild; one bit per plane marks a live spring, so that
+    // particles away from the planes touch no spring memory.
+    [[gnu::always_inline]] inline void planeContacts(std::size_t i, const RowParticle& a, PackedLoad& sum)
+    {
+        const std::uint32_t candidates = dem_.planeCandidates_[i];
+        if (candidates == 0)
+            return;
+        std::uint32_t touching = dem_.planeTouching_[i];
+        for (std::uint32_t left = candidates; left != 0; left &= left - 1) {
+            const auto w = static_cast<std::size_t>(std::countr_zero(left));
+            const PlaneWall& plane = dem_.planes_[w];
+            const std::uint32_t bit = std::uint32_t{1} << w;
+            const double gap = plane.signedDistance(a.position);
+            if (gap >= a.radius) {
+                if (touching & bit) {
+                    dem_.planeShear_[w][i] = {};
+                    touching &= ~bit;
+                }
+                continue;
+            }
+            touching |= bit;
+            wallContact_(a, {plane.normal, a.radius - gap, plane.velocity, plane.material, 0.0}, dem_.planeShear_[w][i], sum);
+        }
+        dem_.planeTouching_[i] = touching;
+    }
+
+    // The triangulated walls: contacts found, answered, and each contact's force kept for the
+    // wall's node reactions (accumulateNodeReactions, after the sweep).
+    [[gnu::always_inline]] inline void membraneContacts(std::size_t i, const RowParticle& a, PackedLoad& sum,
+                                                        WallContactScratch& scratch)
+    {
+        for (auto& mesh : dem_.meshes_) {
+            TriangulatedWall& wall = mesh.wall;
+            wall.updateContacts(i, a.position, a.radius, scratch);
+            for (auto& contact : wall.contactsOf(i))
+                contact.force = wallContact_(
+                    a, {contact.normal, contact.overlap, wall.velocityAt(contact), wall.material(), wall.mobilityAt(contact)},
+                    contact.shear, sum);
+        }
+    }
+
+    // The second half-kick of velocity Verlet (and the drag), as soon as particle i's load is
+    // complete.
+    [[gnu::always_inline]] inline void secondHalfKick(std::size_t i, const RowParticle& a, const PackedLoad& sum)
+    {
+        const double overMass = halfStep_ / a.mass, overInertia = halfStep_ / inertia_[i];
+        PackedMotion& m = motion_[i];
+        m.vx = (a.velocity.x + (overMass * sum.force.x + halfStep_ * gravity_.x)) * drag_;
+        m.vy = (a.velocity.y + (overMass * sum.force.y + halfStep_ * gravity_.y)) * drag_;
+        m.vz = (a.velocity.z + (overMass * sum.force.z + halfStep_ * gravity_.z)) * drag_;
+        m.wx = (a.angularVelocity.x + overInertia * sum.torque.x) * drag_;
+        m.wy = (a.angularVelocity.y + overInertia * sum.torque.y) * drag_;
+        m.wz = (a.angularVelocity.z + overInertia * sum.torque.z) * drag_;
+    }
+
+    DemSimulation& dem_;
+    double springStep_; // the tangential springs advance by v_t dt only in a step's force pass
+    PairContact<Damping, Tangential, Rolling> pairContact_;
+    WallContactResponse<Damping, Tangential, Rolling> wallContact_;
+    std::span<const std::size_t> rowStart_;
+    std::span<const int> partner_;
+    std::span<Vec3> history_;
+    std::span<PackedLoad> load_;
+    std::span<PackedMotion> motion_;
+    std::span<const double> inertia_;
+    bool halfKickAfterwards_;
+    double halfStep_;
+    Vec3 gravity_;
+    double drag_;
+};
+
 void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> particlesBeyondSkin,
                                    bool loadsCleared)
 {
+    // 1. Loads cleared (unless the first half-step just did), the contact search brought up to
+    //    date, the thread blocks of equal work.
     const std::size_t n = particles_.size();
     const bool threaded = n >= settings_.minimumParticlesForThreads;
     if (!loadsCleared) {
@@ -81,176 +277,25 @@ void DemSimulation::evaluateForces(bool halfKickAfterwards, std::optional<bool> 
             cleared[i] = {};
     }
     updateContactSearch(particlesBeyondSkin);
-    const double dt = settings_.timeStep;
-    // The tangential springs advance by v_t dt only in a step's force pass: an evaluation
-    // outside a step (computeForces: the forces of a state, before the first kick) reads them.
-    // Advancing them there too loaded every spring touched at the start by one step more than
-    // the motion had, and each further call by one more (LAMMPS' setup pass likewise leaves
-    // the shear history alone).
-    const double springStep = halfKickAfterwards ? dt : 0.0;
-    const auto rowStart = neighbours_.rowStart();
-    const auto partner = neighbours_.partner();
-    const auto history = neighbours_.contactHistory();
-    const std::span<PackedLoad> load = sweep_.load;
-    const std::span<PackedMotion> motion = sweep_.motion;
-    if (threaded && omp_get_max_threads() > 1 && crossPairs_.size() < partner.size())
-        crossPairs_.resize(partner.size());
+    const std::size_t pairs = neighbours_.partner().size();
+    if (threaded && omp_get_max_threads() > 1 && crossPairs_.size() < pairs)
+        crossPairs_.resize(pairs);
     if (threaded && omp_get_max_threads() > 1)
         updateSweepBlocks(static_cast<std::size_t>(omp_get_max_threads()));
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    const std::span<const double> inertia = particles_.inertia;
-    // The drag of setVelocityDrag, applied with the second half-kick (1: none).
-    const double drag = velocityDrag_ > 0.0 ? std::exp(-velocityDrag_ * dt) : 1.0;
 
+    // 2. The sweep. The tangential springs advance by v_t dt only in a step's force pass: an
+    //    evaluation outside a step (computeForces: the forces of a state, before the first kick)
+    //    reads them. Advancing them there too loaded every spring touched at the start by one
+    //    step more than the motion had, and each further call by one more (LAMMPS' setup pass
+    //    likewise leaves the shear history alone).
     withSubModels(model_, [&](const auto& damping, const auto& tangential, const auto& rolling) {
-        const PairContact pairContact(sweep_, elasticity_, damping, tangential, rolling, springStep);
-
-        // Wall contacts of particle a (index i), added to its force and torque.
-        const auto wallContacts = [&](std::size_t i, const RowParticle& a, Vec3& force, Vec3& torque,
-                                      WallContactScratch& scratch) {
-            const auto respond = [&](const Vec3& normal, double overlap, const Vec3& wallVelocity, int wallMaterial,
-                                     double wallMobility, Vec3& shear) {
-                ContactPoint c;
-                c.normal = normal;
-                c.overlap = overlap;
-                // The contact point is on the wall surface; the wall is a sphere of infinite
-                // radius, R* = r. A fixed wall is infinitely heavy, m* = m; a membrane is not: its
-                // nodes are lighter than a large particle, and damping calibrated on the particle's
-                // mass alone, applied to them, is more than their step can integrate (c dt / m_node
-                // above 2: an 8 mm particle on 2 mm membrane elements inverted one).
-                const double arm = std::max(a.radius - overlap, 0.0);
-                c.relativeVelocity = a.velocity - arm * cross(a.angularVelocity, normal) - wallVelocity;
-                c.relativeAngularVelocity = a.angularVelocity;
-                c.effectiveRadius = a.radius;
-                c.effectiveMass = a.mass / (1.0 + a.mass * wallMobility);
-                const ContactResponse response =
-                    hertzMindlin(damping, tangential, rolling, elasticity_(a.material, wallMaterial), c, shear, springStep);
-                force += response.force;
-                torque += -arm * cross(normal, response.tangentialForce) + response.rollingTorque;
-                return response.force;
-            };
-            // Only the planes within reach at the last rebuild are tested, and one bit per plane
-            // marks a live spring, so that particles away from the planes touch no spring memory.
-            const std::uint32_t candidates = planeCandidates_[i];
-            if (candidates != 0) {
-                std::uint32_t touching = planeTouching_[i];
-                for (std::uint32_t left = candidates; left != 0; left &= left - 1) {
-                    const auto w = static_cast<std::size_t>(std::countr_zero(left));
-                    const PlaneWall& plane = planes_[w];
-                    const std::uint32_t bit = std::uint32_t{1} << w;
-                    const double gap = plane.signedDistance(a.position);
-                    if (gap >= a.radius) {
-                        if (touching & bit) {
-                            planeShear_[w][i] = {};
-                            touching &= ~bit;
-                        }
-                        continue;
-                    }
-                    touching |= bit;
-                    respond(plane.normal, a.radius - gap, plane.velocity, plane.material, 0.0, planeShear_[w][i]);
-                }
-                planeTouching_[i] = touching;
-            }
-            for (auto& mesh : meshes_) {
-                mesh.wall.updateContacts(i, a.position, a.radius, scratch);
-                for (auto& contact : mesh.wall.contactsOf(i))
-                    contact.force = respond(contact.normal, contact.overlap, mesh.wall.velocityAt(contact),
-                                            mesh.wall.material(), mesh.wall.mobilityAt(contact), contact.shear);
-            }
-        };
-
-        const double halfStep = 0.5 * dt;
-        const Vec3 gravity = settings_.gravity;
-
+        ForceSweep sweep(*this, damping, tangential, rolling, halfKickAfterwards);
 #pragma omp parallel if (threaded)
-        {
-            const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-            const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-            // Any split gives the same sums (see the top of this file).
-            const auto [begin, end] = sweepBlock(thread, threads);
-            WallContactScratch& scratch = scratch_[thread];
-            if (threads > 1) {
-                // The cross pairs into this block, at the front of each particle's chain.
-                const auto transposedStart = neighbours_.transposedStart();
-                const auto transposedPair = neighbours_.transposedPair();
-                const auto transposedFirst = neighbours_.transposedFirst();
-                for (std::size_t j = begin; j < end && begin > 0; ++j) {
-                    Vec3 force, torque;
-                    for (std::size_t t = transposedStart[j]; t < transposedStart[j + 1]; ++t) {
-                        const auto first = static_cast<std::size_t>(transposedFirst[t]);
-                        if (first >= begin)
-                            break; // the rest are this block's own rows (increasing first)
-                        const std::size_t k = transposedPair[t];
-                        CrossPair& c = crossPairs_[k];
-                        c.shear = history[k]; // the row's owner stores it after the barrier
-                        c.touching = pairContact(pairContact.row(first), j, c.shear, c.result);
-                        if (c.touching) {
-                            force -= c.result.force;
-                            torque += c.result.torqueSecond;
-                        }
-                    }
-                    load[j] = {force, torque};
-                }
-            }
-            // Rows before the first one with a partner in a later block read no cross pair, so
-            // they run before the barrier: the thread that owns them does not wait while the
-            // next block's thread computes the cross pairs (rows are sorted by partner: a row's
-            // last partner is its largest).
-            std::size_t firstCrossRow = end;
-            if (threads > 1)
-                for (std::size_t i = begin; i < end; ++i)
-                    if (rowStart[i + 1] > rowStart[i] && static_cast<std::size_t>(partner[rowStart[i + 1] - 1]) >= end) {
-                        firstCrossRow = i;
-                        break;
-                    }
-            const auto sweepRows = [&](std::size_t from, std::size_t to) {
-                for (std::size_t i = from; i < to; ++i) {
-                    const RowParticle a = pairContact.row(i);
-                    Vec3 force = load[i].force, torque = load[i].torque; // from earlier rows
-                    for (std::size_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-                        const auto j = static_cast<std::size_t>(partner[k]);
-                        if (j >= end) {
-                            const CrossPair& c = crossPairs_[k];
-                            history[k] = c.shear;
-                            if (c.touching) {
-                                force += c.result.force;
-                                torque += c.result.torqueFirst;
-                            }
-                            continue;
-                        }
-                        PairResult r;
-                        if (!pairContact(a, j, history[k], r))
-                            continue;
-                        force += r.force;
-                        torque += r.torqueFirst;
-                        load[j].force -= r.force;
-                        load[j].torque += r.torqueSecond;
-                    }
-                    wallContacts(i, a, force, torque, scratch);
-                    // The packed records hold the state (no later row reads particle i);
-                    // ParticleData is written from them when asked (syncParticles).
-                    load[i] = {force, torque};
-                    if (halfKickAfterwards) {
-                        // The second half-kick of velocity Verlet, as soon as the force is complete.
-                        const double overMass = halfStep / a.mass, overInertia = halfStep / inertia[i];
-                        PackedMotion& m = motion[i];
-                        m.vx = (a.velocity.x + (overMass * force.x + halfStep * gravity.x)) * drag;
-                        m.vy = (a.velocity.y + (overMass * force.y + halfStep * gravity.y)) * drag;
-                        m.vz = (a.velocity.z + (overMass * force.z + halfStep * gravity.z)) * drag;
-                        m.wx = (a.angularVelocity.x + overInertia * torque.x) * drag;
-                        m.wy = (a.angularVelocity.y + overInertia * torque.y) * drag;
-                        m.wz = (a.angularVelocity.z + overInertia * torque.z) * drag;
-                    }
-                }
-            };
-            sweepRows(begin, firstCrossRow);
-            if (threads > 1) {
-#pragma omp barrier
-            }
-            sweepRows(firstCrossRow, end);
-        }
+        sweep.runBlock(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()));
     });
 
+    // 3. The membrane walls' node reactions from their contacts' forces.
     for (auto& mesh : meshes_)
         mesh.wall.accumulateNodeReactions();
     forcesCurrent_ = true;

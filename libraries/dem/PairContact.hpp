@@ -63,8 +63,8 @@ class PairContact {
 public:
     PairContact(const SweepParticles& p, const PairElasticityTable& elasticity, const Damping& damping,
                 const Tangential& tangential, const Rolling& rolling, double springStep)
-        : position_(p.position.data()), motion_(p.motion.data()), elasticity_(elasticity), damping_(damping),
-          tangential_(tangential), rolling_(rolling), springStep_(springStep)
+        : position_(p.position.data()), motion_(p.motion.data()), elasticity_(elasticity),
+          law_{damping, tangential, rolling, springStep}
     {
     }
 
@@ -108,8 +108,7 @@ public:
         const double inverseSums = 1.0 / (radiusSum * massSum);
         c.effectiveRadius = a.radius * radiusJ * massSum * inverseSums;
         c.effectiveMass = a.mass * m.mass * radiusSum * inverseSums;
-        const ContactResponse r =
-            hertzMindlin(damping_, tangential_, rolling_, elasticity_(a.material, m.material), c, shear, springStep_);
+        const ContactResponse r = law_(elasticity_(a.material, m.material), c, shear);
         out.force = r.force;
         const Vec3 normalCrossTangential = cross(c.normal, r.tangentialForce);
         out.torqueFirst = -armI * normalCrossTangential + r.rollingTorque;
@@ -121,10 +120,7 @@ private:
     const PackedPosition* position_;
     const PackedMotion* motion_;
     const PairElasticityTable& elasticity_;
-    Damping damping_;
-    Tangential tangential_;
-    Rolling rolling_;
-    double springStep_;   // hertzMindlin's: dt in a step, 0 outside one
+    BoundContactLaw<Damping, Tangential, Rolling> law_;
 };
 
 } // namespace softgrain::dem

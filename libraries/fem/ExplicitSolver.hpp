@@ -253,6 +253,26 @@ private:
                      std::vector<Eigen::Quaterniond>& rotation, NodalVectors& force, ElementResults* results) const;
     void assembleExternalForces(double time);
     void setElementEigenstrain(double time);   // each element's eigenstrain from its history
+    // The stages of step() (ExplicitSolverStep.cpp), in their order.
+    struct StepTimes {
+        double dt = 0, dtAverage = 0, dtPrevious = 0;   // t_(n+1) - t_n, (t_(n+1) - t_(n-1)) / 2, t_n - t_(n-1)
+        bool first = false;
+    };
+    struct NodeSums;   // the velocity update's sums over the nodes
+    // Velocities of the prescribed components (returned, set after the update) and their
+    // reactions, added to the external forces.
+    std::vector<double> prescribeComponents(const StepTimes& times, double alpha);
+    // Selective mass scaling: the accelerations M^-1 (fext - fint) of the free nodes.
+    void scaledMassAccelerations(int threads);
+    // v_(n+1/2) (and M v_(n+1/2)) of the free nodes, the damping forces, and the sums.
+    NodeSums advanceVelocities(const StepTimes& times, double alpha, int threads);
+    // Adaptive dynamic relaxation: critical damping of the mode the structure now moves in.
+    void adaptDamping(double stiffnessQuotient, double massQuotient, double dt);
+    double halfStepKineticEnergy(int threads) const;   // of the free nodes, 1/2 v_(n+1/2) M v_(n+1/2)
+    void stopFreeMotion(const std::vector<RigidBodyState>& bodiesAtStart);   // kinetic damping's stop
+    void advancePositions(double dt, int threads);   // x_(n+1), the rigid bodies' nodes with them
+    void bookEnergy(const NodeSums& sums, double dissipated, double bodyKineticAtStep, const StepTimes& times, int threads);
+    void keepForNextStep(double dt, double kineticHalf);   // the forces and energies the next step starts from
     // Returns the kinetic energy at the half step; kineticAtStep gets it at t_n.
     double advanceRigidBodies(double dtAverage, double dt, bool first, double& kineticAtStep);
     double bodyKineticStoppable(const std::vector<RigidBodyState>& atStart) const;

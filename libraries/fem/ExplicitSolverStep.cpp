@@ -21,9 +21,13 @@ using namespace detail;
 namespace {
 constexpr std::int64_t kEnergyCheckFirstStep = 10;   // checkEnergy's first checked step
 
+} // namespace
+
+// ---------------------------------------------------------------- the step
+
 // The velocity update's sums over the nodes, each named; deterministicSum adds them as an array in
 // a fixed order, so that the result does not depend on the thread count.
-struct NodeSums {
+struct ExplicitSolver::NodeSums {
     double externalWork = 0;          // of the external forces over [t_(n-1), t_n] (trapezoidal)
     double dampingDissipation = 0;    // minus the damping forces' work over the same interval
     double outOfBalanceSquared = 0;   // |fext - fint|^2 on the free components
@@ -42,9 +46,6 @@ struct NodeSums {
     }
     static NodeSums fromArray(const std::array<double, kCount>& a) { return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]}; }
 };
-} // namespace
-
-// ---------------------------------------------------------------- the step
 
 void ExplicitSolver::checkElements(double dt) const
 {
@@ -179,29 +180,68 @@ void ExplicitSolver::step(double dt)
 {
     if (!(dt > 0)) throw std::invalid_argument("ExplicitSolver::step: the time step must be positive");
     const double t = state_.time;
-    const std::size_t nNodes = mass_.size();
-    const std::size_t nElements = mesh_.hexes.size();
     const int threads = threadCount();
     const bool first = state_.stepCount == 0;
-    const double dtAverage = first ? 0.5 * dt : 0.5 * (state_.previousStep + dt);
-    const double dtPrevious = first ? 0.0 : state_.previousStep;
+    const StepTimes times{.dt = dt,
+                          .dtAverage = first ? 0.5 * dt : 0.5 * (state_.previousStep + dt),
+                          .dtPrevious = first ? 0.0 : state_.previousStep,
+                          .first = first};
 
-    // 1. Eigenstrain and internal forces at t_n.
+    // 1. Eigenstrain, internal forces and external loads at t_n.
     setElementEigenstrain(t);
     computeInternalForces(state_.position, state_.velocity, state_.elementRotation, internalForce_, &results_);
     checkElements(dt);
     assembleExternalForces(t);
-
-    NodalVectors& x = state_.position;
-    NodalVectors& v = state_.velocity;
-    const NodalVectors& fint = internalForce_;
-    NodalVectors& fext = externalForce_;
-    const NodalVectors& fprev = state_.previousExternalForce;
     const double alpha = dampingCoefficient();
-    const double damp = 0.5 * alpha * dtAverage;
 
-    // 2. Work of the external forces over [t_(n-1), t_n] (trapezoidal, with the reactions of the
-    //    prescribed components added to fext below), and velocities of the free nodes.
+    // 2. The prescribed components' reactions (into fext), the accelerations of a scaled mass,
+    //    and the velocities at t_(n+1/2) with the sums of the energy account and the residual.
+    const std::vector<double> prescribedVelocity = prescribeComponents(times, alpha);
+    if (massIsScaled()) scaledMassAccelerations(threads);
+    const NodeSums sums = advanceVelocities(times, alpha, threads);
+    for (std::size_t k = 0; k < constraints_.size(); ++k)
+        component(state_.velocity, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
+
+    // 3. Rigid bodies (their nodes' forces go to them).
+    const std::vector<RigidBodyState> bodiesAtStart = state_.rigidBodies;
+    double bodyKineticAtStep = 0;
+    bodyOutOfBalance_ = bodyExternal_ = bodyStiffnessQuotient_ = bodyMassQuotient_ = 0;
+    double kineticHalf = advanceRigidBodies(times.dtAverage, dt, first, bodyKineticAtStep);
+    if (options_.adaptiveDamping) adaptDamping(sums.stiffnessQuotient + bodyStiffnessQuotient_, sums.massQuotient + bodyMassQuotient_, dt);
+    outOfBalance_ = std::sqrt(sums.outOfBalanceSquared + bodyOutOfBalance_);
+    externalNorm_ = std::sqrt(sums.appliedSquared + bodyExternal_);
+    reactionNorm_ = std::sqrt(sums.reactionSquared);
+    kineticHalf += halfStepKineticEnergy(threads);
+
+    // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
+    //    structure is near a static equilibrium; all free motion is stopped there.
+    const double dissipated = sums.dampingDissipation + state_.pendingDissipation + bodyDissipation_;
+    bodyDissipation_ = 0;
+    state_.pendingDissipation = 0;
+    // Stopping the motion changes the integrator's energy by minus the kinetic product
+    // 1/2 v_(n-1/2) M v_(n+1/2), which is negative when high modes dominate near the step limit:
+    // stop only when it removes energy, or the damping would pump the highest modes.
+    const double stoppable = sums.stoppableKinetic + bodyKineticStoppable(bodiesAtStart);
+    if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic && stoppable > 0) {
+        // The kinetic energy of t_n is still on the books at t_n; from t_(n+1) on it is dissipated.
+        state_.pendingDissipation = stoppable;
+        kineticHalf = 0;
+        stopFreeMotion(bodiesAtStart);
+    }
+
+    // 5. Positions at t_(n+1), the energy account at t_n, and what the next step starts from.
+    advancePositions(dt, threads);
+    bookEnergy(sums, dissipated, bodyKineticAtStep, times, threads);
+    keepForNextStep(dt, kineticHalf);
+    checkEnergy(dt);
+}
+
+std::vector<double> ExplicitSolver::prescribeComponents(const StepTimes& times, double alpha)
+{
+    // The work of the external forces over [t_(n-1), t_n] is booked with these reactions in fext.
+    const double t = state_.time, dt = times.dt;
+    const NodalVectors& x = state_.position;
+    const NodalVectors& v = state_.velocity;
     std::vector<double> prescribedVelocity(constraints_.size());
     for (std::size_t k = 0; k < constraints_.size(); ++k) {
         const Constraint& c = constraints_[k];
@@ -213,37 +253,55 @@ void ExplicitSolver::step(double dt)
         prescribedVelocity[k] = vNew;
         const double m = mass_[c.node];
         // The reaction R that satisfies m (vNew - vOld)/dt_avg = fext + R - fint - alpha m v_avg.
-        component(fext, c.node, c.component) = m * (vNew - vOld) / dtAverage + alpha * m * 0.5 * (vNew + vOld) +
-                                               component(fint, c.node, c.component);
+        component(externalForce_, c.node, c.component) = m * (vNew - vOld) / times.dtAverage + alpha * m * 0.5 * (vNew + vOld) +
+                                                         component(internalForce_, c.node, c.component);
     }
+    return prescribedVelocity;
+}
+
+void ExplicitSolver::scaledMassAccelerations(int threads)
+{
+    // By the consistent mass's solve (the last step's as the first guess) or the reciprocal
+    // mass's products; the momenta M v_(n-1/2) are carried from the last step (computed from the
+    // velocities at a start or a restart that has none).
+    const std::size_t nNodes = mass_.size();
+    const NodalVectors& fint = internalForce_;
+    const NodalVectors& fext = externalForce_;
+    if (residualForce_.size() != nNodes) residualForce_ = NodalVectors(nNodes);
+#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
+    for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i)
+        residualForce_.set(i, bodyOfNode_[i] >= 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(fext[i] - fint[i]));
+    if (state_.acceleration.size() != nNodes) state_.acceleration = NodalVectors(nNodes);
+    if (const SelectiveMass* consistent = selectiveMass()) {
+        massSolveIterations_ += consistent->solve(residualForce_, state_.acceleration, threads);
+        ++massSolves_;
+    } else {
+        reciprocalMass()->accelerations(residualForce_, state_.acceleration, threads);
+    }
+    if (state_.momentum.size() != nNodes) momentumOf(state_.velocity, state_.momentum);
+}
+
+ExplicitSolver::NodeSums ExplicitSolver::advanceVelocities(const StepTimes& times, double alpha, int threads)
+{
     // Kinetic energy at t_n as 1/2 v_(n-1/2) M v_(n+1/2): with it the discrete energy of central
     // differences is exactly conserved for a linear system at any stable step (the product of the
     // half-step velocities is the integrator's own invariant), so a balance error means instability
     // or nonlinearity, not the high-frequency noise a sudden load excites near the limit.
-    // Selective mass scaling: the accelerations M^-1 (fext - fint), by the consistent mass's solve
-    // (the last step's as the first guess) or the reciprocal mass's products, and the momenta
-    // M v_(n-1/2) carried from the last step (computed from the velocities at a start or a restart
-    // that has none); with them every mass-weighted term below is M's, not the lumped diagonal's.
+    // With selective mass scaling every mass-weighted term below is M's, not the lumped diagonal's.
+    const std::size_t nNodes = mass_.size();
+    const bool first = times.first;
+    const double dtAverage = times.dtAverage, dtPrevious = times.dtPrevious;
+    const double damp = 0.5 * alpha * dtAverage;
     const bool sms = massIsScaled();
+    NodalVectors& v = state_.velocity;
     NodalVectors& momentum = state_.momentum;
-    if (sms) {
-        if (residualForce_.size() != nNodes) residualForce_ = NodalVectors(nNodes);
-#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
-        for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i)
-            residualForce_.set(i, bodyOfNode_[i] >= 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(fext[i] - fint[i]));
-        if (state_.acceleration.size() != nNodes) state_.acceleration = NodalVectors(nNodes);
-        if (const SelectiveMass* consistent = selectiveMass()) {
-            massSolveIterations_ += consistent->solve(residualForce_, state_.acceleration, threads);
-            ++massSolves_;
-        } else {
-            reciprocalMass()->accelerations(residualForce_, state_.acceleration, threads);
-        }
-        if (momentum.size() != nNodes) momentumOf(v, momentum);
-    }
+    const NodalVectors& fint = internalForce_;
+    const NodalVectors& fext = externalForce_;
+    const NodalVectors& fprev = state_.previousExternalForce;
     const NodalVectors& fintPrevious = state_.previousInternalForce;
     const NodalVectors& dampingPrevious = state_.previousDampingForce;
     NodalVectors& dampingNow = dampingForce_;
-    const NodeSums sums = NodeSums::fromArray(deterministicSum<NodeSums::kCount>(nNodes, threads, [&](std::size_t i) {
+    return NodeSums::fromArray(deterministicSum<NodeSums::kCount>(nNodes, threads, [&](std::size_t i) {
         const Eigen::Vector3d old = v[i];
         const double work = 0.5 * dtPrevious * (fprev[i] + fext[i]).dot(old);
         if (bodyOfNode_[i] >= 0) return NodeSums{.externalWork = work}.toArray();
@@ -296,62 +354,56 @@ void ExplicitSolver::step(double dt)
                         .reactionSquared = reactionSquared}
             .toArray();
     }));
-    for (std::size_t k = 0; k < constraints_.size(); ++k)
-        component(v, constraints_[k].node, constraints_[k].component) = prescribedVelocity[k];
+}
 
-    // 3. Rigid bodies (their nodes' forces go to them).
-    const std::vector<RigidBodyState> bodiesAtStart = state_.rigidBodies;
-    double bodyKineticAtStep = 0;
-    bodyOutOfBalance_ = bodyExternal_ = bodyStiffnessQuotient_ = bodyMassQuotient_ = 0;
-    double kineticHalf = advanceRigidBodies(dtAverage, dt, first, bodyKineticAtStep);
-    // Adaptive dynamic relaxation: critical damping 2 omega of the mode the structure now moves in
-    // (late in a relaxation, the slowest one), used from the next step on.
-    // A quotient above (2/dt)^2 is no mode of the mesh (the forces changed for another reason,
-    // e.g. a jump in eigenstrain or load) and is ignored.
-    const double stiffnessQuotient = sums.stiffnessQuotient + bodyStiffnessQuotient_;
-    const double massQuotient = sums.massQuotient + bodyMassQuotient_;
-    if (options_.adaptiveDamping && massQuotient > 0 && stiffnessQuotient > 0) {
+void ExplicitSolver::adaptDamping(double stiffnessQuotient, double massQuotient, double dt)
+{
+    // Critical damping 2 omega of the mode the structure now moves in (late in a relaxation, the
+    // slowest one), used from the next step on. A quotient above (2/dt)^2 is no mode of the mesh
+    // (the forces changed for another reason, e.g. a jump in eigenstrain or load) and is ignored.
+    if (massQuotient > 0 && stiffnessQuotient > 0) {
         const double omegaSquared = stiffnessQuotient / massQuotient;
         if (omegaSquared * dt * dt < 4.0) state_.adaptiveDamping = 2.0 * std::sqrt(omegaSquared);
     }
-    outOfBalance_ = std::sqrt(sums.outOfBalanceSquared + bodyOutOfBalance_);
-    externalNorm_ = std::sqrt(sums.appliedSquared + bodyExternal_);
-    reactionNorm_ = std::sqrt(sums.reactionSquared);
-    kineticHalf += deterministicSum<1>(nNodes, threads, [&](std::size_t i) {
+}
+
+double ExplicitSolver::halfStepKineticEnergy(int threads) const
+{
+    const NodalVectors& v = state_.velocity;
+    const NodalVectors& momentum = state_.momentum;
+    const bool sms = massIsScaled();
+    return deterministicSum<1>(mass_.size(), threads, [&](std::size_t i) {
         if (bodyOfNode_[i] >= 0) return std::array<double, 1>{0.0};
         if (sms) return std::array<double, 1>{0.5 * (v.x[i] * momentum.x[i] + v.y[i] * momentum.y[i] + v.z[i] * momentum.z[i])};
         return std::array<double, 1>{0.5 * mass_[i] * (v.x[i] * v.x[i] + v.y[i] * v.y[i] + v.z[i] * v.z[i])};
     })[0];
+}
 
-    // 4. Kinetic damping (dynamic relaxation, Cundall): at a peak of the kinetic energy the
-    //    structure is near a static equilibrium; all free motion is stopped there.
-    double dissipated = sums.dampingDissipation + state_.pendingDissipation + bodyDissipation_;
-    bodyDissipation_ = 0;
-    state_.pendingDissipation = 0;
-    // Stopping the motion changes the integrator's energy by minus the kinetic product
-    // 1/2 v_(n-1/2) M v_(n+1/2), which is negative when high modes dominate near the step limit:
-    // stop only when it removes energy, or the damping would pump the highest modes.
-    const double stoppable = sums.stoppableKinetic + bodyKineticStoppable(bodiesAtStart);
-    if (options_.kineticDamping && !first && kineticHalf < state_.previousKinetic && stoppable > 0) {
-        // The kinetic energy of t_n is still on the books at t_n; from t_(n+1) on it is dissipated.
-        state_.pendingDissipation = stoppable;
-        kineticHalf = 0;
-        for (std::size_t i = 0; i < nNodes; ++i) {
-            if (bodyOfNode_[i] >= 0) continue;
-            for (int c = 0; c < 3; ++c)
-                if (!(constrained_[i] & (1u << c))) {
-                    component(v, i, c) = 0.0;
-                    if (sms) component(momentum, i, c) = 0.0;
-                }
-        }
-        for (std::size_t b = 0; b < bodies_.size(); ++b) {
-            state_.rigidBodies[b] = bodiesAtStart[b];
-            state_.rigidBodies[b].velocity.setZero();
-            state_.rigidBodies[b].angularVelocity.setZero();
-        }
+void ExplicitSolver::stopFreeMotion(const std::vector<RigidBodyState>& bodiesAtStart)
+{
+    const bool sms = massIsScaled();
+    NodalVectors& v = state_.velocity;
+    NodalVectors& momentum = state_.momentum;
+    for (std::size_t i = 0; i < mass_.size(); ++i) {
+        if (bodyOfNode_[i] >= 0) continue;
+        for (int c = 0; c < 3; ++c)
+            if (!(constrained_[i] & (1u << c))) {
+                component(v, i, c) = 0.0;
+                if (sms) component(momentum, i, c) = 0.0;
+            }
     }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        state_.rigidBodies[b] = bodiesAtStart[b];
+        state_.rigidBodies[b].velocity.setZero();
+        state_.rigidBodies[b].angularVelocity.setZero();
+    }
+}
 
-    // 5. Positions at t_(n+1).
+void ExplicitSolver::advancePositions(double dt, int threads)
+{
+    const std::size_t nNodes = mass_.size();
+    NodalVectors& x = state_.position;
+    NodalVectors& v = state_.velocity;
 #pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
     for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
         if (bodyOfNode_[i] >= 0) continue;
@@ -359,6 +411,7 @@ void ExplicitSolver::step(double dt)
         x.y[i] += dt * v.y[i];
         x.z[i] += dt * v.z[i];
     }
+    // A rigid body's nodes follow its pose; their velocities are the ones that take them there.
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const TiedBody& body = bodies_[b];
         const RigidBodyState& s = state_.rigidBodies[b];
@@ -373,40 +426,44 @@ void ExplicitSolver::step(double dt)
             x.z[n] = moved.z();
         }
     }
+}
 
-    // 6. Energy account at t_n.
+void ExplicitSolver::bookEnergy(const NodeSums& sums, double dissipated, double bodyKineticAtStep, const StepTimes& times, int threads)
+{
     EnergyAccount& energy = state_.energy;
-    const std::array<double, 4> elementSums = deterministicSum<4>(nElements, threads, [&](std::size_t e) {
+    const std::array<double, 4> elementSums = deterministicSum<4>(mesh_.hexes.size(), threads, [&](std::size_t e) {
         const double eigenWork = 0.5 * (state_.eigenstrainSensitivity[e] + results_.eigenstrainSensitivity[e]) *
                                  (elementEigenstrain_[e] - state_.previousEigenstrain[e]);
         return std::array<double, 4>{results_.strainEnergy[e], results_.hourglassEnergy[e], results_.hourglassPower[e], eigenWork};
     });
     energy.internal = elementSums[0];
     energy.hourglass = elementSums[1];
-    energy.hourglassDissipation += elementSums[2] * dtAverage;
+    energy.hourglassDissipation += elementSums[2] * times.dtAverage;
     energy.eigenstrainWork += elementSums[3];
     energy.externalWork += sums.externalWork;
     energy.damping += dissipated;
     const double previousStepKinetic = energy.kinetic;
     energy.kinetic = sums.kineticProduct + bodyKineticAtStep;
     kineticGrowth_ = std::abs(previousStepKinetic) > 0 ? std::abs(energy.kinetic / previousStepKinetic) : 0.0;
-    if (first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
+    if (times.first) energy.initial = energy.internal + energy.hourglass + energy.kinetic;
+}
 
+void ExplicitSolver::keepForNextStep(double dt, double kineticHalf)
+{
     std::swap(state_.previousDampingForce, dampingForce_);
-    state_.previousInternalForce.x = fint.x;
-    state_.previousInternalForce.y = fint.y;
-    state_.previousInternalForce.z = fint.z;
-    state_.previousExternalForce.x = fext.x;
-    state_.previousExternalForce.y = fext.y;
-    state_.previousExternalForce.z = fext.z;
+    state_.previousInternalForce.x = internalForce_.x;
+    state_.previousInternalForce.y = internalForce_.y;
+    state_.previousInternalForce.z = internalForce_.z;
+    state_.previousExternalForce.x = externalForce_.x;
+    state_.previousExternalForce.y = externalForce_.y;
+    state_.previousExternalForce.z = externalForce_.z;
     state_.eigenstrainSensitivity = results_.eigenstrainSensitivity;
     state_.previousEigenstrain = elementEigenstrain_;
     state_.previousKinetic = kineticHalf;
     state_.previousStep = dt;
-    state_.time = t + dt;
+    state_.time += dt;
     ++state_.stepCount;
     nextStepLoads_.setZero();
-    checkEnergy(dt);
 }
 
 void ExplicitSolver::setElementEigenstrain(double time)

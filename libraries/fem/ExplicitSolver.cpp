@@ -108,10 +108,25 @@ double ExplicitSolver::dampingCoefficient() const
     return options_.massDamping + (options_.adaptiveDamping ? state_.adaptiveDamping : 0.0);
 }
 
+ExplicitSolver::ResidualWindow ExplicitSolver::residualWindowHere() const
+{
+    ResidualWindow w;
+    w.time = state_.time;
+    w.position = state_.position;
+    w.velocity = state_.velocity;
+    if (massIsScaled()) {
+        // The momenta the step carries (once, by a solve, before the first step of a run).
+        if (state_.momentum.size() == mass_.size()) w.momentum = state_.momentum;
+        else momentumOf(state_.velocity, w.momentum);
+        w.momentumDisplacement = NodalVectors(mass_.size());
+    }
+    return w;
+}
+
 void ExplicitSolver::markResidualWindow()
 {
     residualWindow_ = std::move(newerResidualWindow_);
-    newerResidualWindow_ = {state_.time, state_.position, state_.velocity};
+    newerResidualWindow_ = residualWindowHere();
     if (residualWindow_.position.size() != mass_.size()) residualWindow_ = newerResidualWindow_;
 }
 
@@ -162,19 +177,14 @@ double ExplicitSolver::relativeOutOfBalance() const
     const double alpha = dampingCoefficient();
     const NodalVectors& x = state_.position;
     const NodalVectors& v = state_.velocity;
-    // With selective mass scaling the momentum is M (dv + alpha dx), M not diagonal.
-    const bool scaled = massIsScaled();
-    NodalVectors momentum;
-    if (scaled) {
-        NodalVectors change(mass_.size());
-        for (std::size_t i = 0; i < mass_.size(); ++i)
-            if (bodyOfNode_[i] < 0) change.set(i, (v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i]));
-        momentumOf(change, momentum);
-    }
+    // With selective mass scaling M (dv + alpha dx) = (p - p_w) + alpha sum dt p, M not diagonal
+    // (the window's momenta, carried by the step).
+    const bool scaled = massIsScaled() && w.momentum.size() == mass_.size() && state_.momentum.size() == mass_.size();
+    const NodalVectors& p = state_.momentum;
     double squared = 0;
     for (std::size_t i = 0; i < mass_.size(); ++i) {
         if (bodyOfNode_[i] >= 0) continue;
-        const Eigen::Vector3d mean = scaled ? Eigen::Vector3d(momentum[i] / span)
+        const Eigen::Vector3d mean = scaled ? Eigen::Vector3d(((p[i] - w.momentum[i]) + alpha * w.momentumDisplacement[i]) / span)
                                          : Eigen::Vector3d(mass_[i] * ((v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i])) / span);
         for (int c = 0; c < 3; ++c)
             if (!(constrained_[i] & (1u << c))) squared += mean(c) * mean(c);

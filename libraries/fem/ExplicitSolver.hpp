@@ -137,15 +137,20 @@ public:
     // of the external force there: their ratio is the convergence measure of a quasi-static run.
     double outOfBalanceForce() const { return outOfBalance_; }
     double externalForceNorm() const { return externalNorm_; }
+    double reactionForceNorm() const { return reactionNorm_; }   // of the prescribed components
     // The equilibrium measure of a quasi-static run: the out-of-balance force over the forces the
     // membrane carries (the external loads and the reactions of its prescribed components), as a
     // mean over the steps since the mark before the last markResidualWindow() (one to two
     // intervals between marks). Why a mean: the instantaneous out-of-balance force of an explicit
     // run is dominated by vibrations near the step limit, which carry force m omega^2 x with
-    // almost no energy; a creep, alpha M v, persists in the mean. The mean needs no per-step
-    // work: over the free nodes it is the momentum balance M (dv + alpha dx) / dt of the window
-    // (the mass damping alpha of now; the end board's nodes are left out). Falls back to the
-    // instantaneous value before any step of the window; 0 when nothing loads the membrane.
+    // almost no energy; a creep, alpha M v, persists in the mean. Over the free nodes it is the
+    // momentum balance M (dv + alpha dx) / dt of the window (the mass damping alpha of now; the
+    // end board's nodes are left out): with the lumped mass no per-step work; with selective mass
+    // scaling, whose M is not diagonal, M dv is the change of the momenta the step carries and
+    // M dx their sum times dt since the mark (three multiply-adds per node and step, where M dx
+    // by a solve of H cost some 40 mass products at every progress line: on the 448 mm finger
+    // more than the steps themselves). Falls back to the instantaneous value before any step of
+    // the window; 0 when nothing loads the membrane.
     void markResidualWindow();
     double relativeOutOfBalance() const;
     const RigidBodyState& rigidBody(std::size_t index) const { return state_.rigidBodies.at(index); }
@@ -319,7 +324,12 @@ private:
     double outOfBalance_ = 0, externalNorm_ = 0, reactionNorm_ = 0, kineticGrowth_ = 0;
     // The last two marks: the mean runs from the older one, so that it always spans at least one
     // interval between marks, however soon after a mark it is asked for.
-    struct ResidualWindow { double time = 0; NodalVectors position, velocity; } residualWindow_, newerResidualWindow_;
+    // With selective mass scaling also the momenta at the mark and M dx since it.
+    struct ResidualWindow {
+        double time = 0;
+        NodalVectors position, velocity, momentum, momentumDisplacement;
+    } residualWindow_, newerResidualWindow_;
+    ResidualWindow residualWindowHere() const;   // a window marked now
     // Cache of the power-iteration limit and the element estimate it was computed with; reset
     // when boundary conditions change, saved with the state (SolverState).
     mutable double calibratedCriticalStep_ = 0, calibrationElementEstimate_ = 0;

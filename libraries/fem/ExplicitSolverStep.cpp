@@ -411,6 +411,19 @@ void ExplicitSolver::advancePositions(double dt, int threads)
         x.y[i] += dt * v.y[i];
         x.z[i] += dt * v.z[i];
     }
+    // The residual windows' M dx, beside dx (relativeOutOfBalance): the momenta of v_(n+1/2).
+    if (massIsScaled())
+        for (ResidualWindow* w : {&residualWindow_, &newerResidualWindow_})
+            if (w->momentumDisplacement.size() == nNodes) {
+                NodalVectors& q = w->momentumDisplacement;
+                const NodalVectors& p = state_.momentum;
+#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
+                for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
+                    q.x[i] += dt * p.x[i];
+                    q.y[i] += dt * p.y[i];
+                    q.z[i] += dt * p.z[i];
+                }
+            }
     // A rigid body's nodes follow its pose; their velocities are the ones that take them there.
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const TiedBody& body = bodies_[b];

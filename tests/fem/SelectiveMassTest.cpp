@@ -132,6 +132,46 @@ TEST(ReciprocalMass, SymmetricKeepsTranslationAndInvertsItsMomenta)
     EXPECT_LT(error, 1e-9);
 }
 
+// The equilibrium measure with a scaled mass: the window's mean out-of-balance force, which the
+// solver takes from the momenta its step carries (M dv) and their sum times dt (M dx), against the
+// same balance M (dv + alpha dx) / span with M applied by a solve of the reciprocal mass
+// (ReciprocalMass::momentum, conjugate gradients to 1e-12), on a clamped plate ringing under a
+// suddenly applied tip load with mass damping. Measured: agreement to 4e-14; the tolerance is ten
+// times the reference solve's own 1e-12.
+TEST(ReciprocalMass, WindowResidualEqualsTheSolvedMomentumBalance)
+{
+    const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.03, 0.02, 0.002}, {15, 10, 2});
+    SolverOptions options;
+    options.selectiveMassScaling = 5;
+    options.massDamping = 30;
+    ExplicitSolver solver(plate, kRubber, options);
+    const auto clamped = plate.nodesOf("xmin");
+    solver.fixNodes(clamped);
+    solver.addPointLoad(plate.nodesOf("xmax"), Eigen::Vector3d(0, 0, -0.01));
+    const double dt = solver.stableTimeStep();
+    for (int n = 0; n < 100; ++n) solver.step(dt);
+    const double start = solver.time();
+    const NodalVectors x0 = solver.positions(), v0 = solver.velocities();
+    solver.markResidualWindow();
+    solver.markResidualWindow();
+    for (int n = 0; n < 150; ++n) solver.step(dt);
+    const double measure = solver.relativeOutOfBalance();
+
+    const std::size_t n = plate.nodes.size();
+    const double alpha = solver.currentDampingCoefficient(), span = solver.time() - start;
+    NodalVectors change(n), momentum;
+    for (std::size_t i = 0; i < n; ++i) change.set(i, (solver.velocities()[i] - v0[i]) + alpha * (solver.positions()[i] - x0[i]));
+    solver.reciprocalMass()->momentum(change, momentum, 1);
+    double squared = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (std::find(clamped.begin(), clamped.end(), std::int32_t(i)) == clamped.end()) squared += (momentum[i] / span).squaredNorm();
+    const double reference = std::sqrt(squared) / std::hypot(solver.externalForceNorm(), solver.reactionForceNorm());
+    std::cout << "window residual: carried momenta " << measure << ", by a solve " << reference << " (relative difference "
+              << std::abs(measure - reference) / reference << ")\n";
+    EXPECT_GT(reference, 1e-3);   // ringing: far from equilibrium
+    EXPECT_NEAR(measure, reference, 1e-11 * reference);
+}
+
 TEST(ReciprocalMass, PointLoadMassBoundsTheExactOne)
 {
     const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.03, 0.03, 0.002}, {15, 15, 2});

@@ -23,8 +23,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <span>
 
 namespace softgrain::dem {

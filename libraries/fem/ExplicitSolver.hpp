@@ -147,7 +147,7 @@ public:
     // momentum balance M (dv + alpha dx) / dt of the window (the mass damping alpha of now; the
     // end board's nodes are left out): with the lumped mass no per-step work; with selective mass
     // scaling, whose M is not diagonal, M dv is the change of the momenta the step carries and
-    // M dx their sum times dt since the mark (three multiply-adds per node and step, where M dx
+    // M dx their sum times dt since the mark (six multiply-adds per node and step, where M dx
     // by a solve of H cost some 40 mass products at every progress line: on the 448 mm finger
     // more than the steps themselves). Falls back to the instantaneous value before any step of
     // the window; 0 when nothing loads the membrane.
@@ -264,8 +264,8 @@ private:
         bool first = false;
     };
     struct NodeSums;   // the velocity update's sums over the nodes
-    // Velocities of the prescribed components (returned, set after the update) and their
-    // reactions, added to the external forces.
+    // Velocities of the prescribed components (returned, set after the update); their reactions
+    // replace those components' external forces.
     std::vector<double> prescribeComponents(const StepTimes& times, double alpha);
     // Selective mass scaling: the accelerations M^-1 (fext - fint) of the free nodes.
     void scaledMassAccelerations(int threads);

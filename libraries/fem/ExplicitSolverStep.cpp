@@ -411,7 +411,8 @@ void ExplicitSolver::advancePositions(double dt, int threads)
         x.y[i] += dt * v.y[i];
         x.z[i] += dt * v.z[i];
     }
-    // The residual windows' M dx, beside dx (relativeOutOfBalance): the momenta of v_(n+1/2).
+    // The residual windows' M dx, beside dx (relativeOutOfBalance): the momenta of v_(n+1/2),
+    // three multiply-adds per node and window.
     if (massIsScaled())
         for (ResidualWindow* w : {&residualWindow_, &newerResidualWindow_})
             if (w->momentumDisplacement.size() == nNodes) {
@@ -545,6 +546,11 @@ void ExplicitSolver::restoreState(const SolverState& state)
                                   state.calibrationModel == modelFingerprint();
     calibratedCriticalStep_ = calibrationHolds ? state.calibratedCriticalStep : 0;
     calibrationElementEstimate_ = calibrationHolds ? state.calibrationElementEstimate : 0;
+    // The residual windows belong to the state replaced: the next mark starts them from this one
+    // (a window marked before the restore, with the old state's momenta and no M dx since, read a
+    // mean residual too small until its second mark).
+    residualWindow_ = ResidualWindow();
+    newerResidualWindow_ = ResidualWindow();
 }
 
 } // namespace softgrain::fem

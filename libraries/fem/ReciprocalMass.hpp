@@ -38,7 +38,7 @@ public:
     // a = H f.
     void accelerations(const NodalVectors& force, NodalVectors& acceleration, int threads) const;
     // p = H^-1 v, the momenta of velocities v (conjugate gradients on H; for a start or a restart
-    // with velocities but no momenta, and for the equilibrium measure's M dx, not per step).
+    // with velocities but no momenta, not per step).
     void momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads) const;
     // A lower bound on the mass a point force on the node moves, 1 / H_ii: what a contact pressing
     // on the node sees. S = D^-1/2 C D^-1/2 has eigenvalues in [0, 1], so (S^p)_ii falls with p:

@@ -12,6 +12,7 @@
 //   1.875^2 sqrt(EI / (rho A L^4)), for scale): the low mode the method must not move.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -150,11 +151,14 @@ TEST(ReciprocalMass, WindowResidualEqualsTheSolvedMomentumBalance)
     solver.addPointLoad(plate.nodesOf("xmax"), Eigen::Vector3d(0, 0, -0.01));
     const double dt = solver.stableTimeStep();
     for (int n = 0; n < 100; ++n) solver.step(dt);
+    // The window read is the older of two marks: marked, stepped, handed on by a second mark.
     const double start = solver.time();
     const NodalVectors x0 = solver.positions(), v0 = solver.velocities();
     solver.markResidualWindow();
     solver.markResidualWindow();
-    for (int n = 0; n < 150; ++n) solver.step(dt);
+    for (int n = 0; n < 50; ++n) solver.step(dt);
+    solver.markResidualWindow();
+    for (int n = 0; n < 100; ++n) solver.step(dt);
     const double measure = solver.relativeOutOfBalance();
 
     const std::size_t n = plate.nodes.size();

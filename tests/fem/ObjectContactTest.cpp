@@ -9,6 +9,8 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "TestSupport.hpp"
 #include "fem/ObjectContact.hpp"
@@ -103,6 +105,28 @@ TEST(ObjectContact, AFreeSphereBouncingOffAFreeBlockKeepsTheTotalMomentum)
     EXPECT_GT(mostContacts, 0u);
     EXPECT_GT(scene.object.state.velocity.z(), 0.0);   // it bounced
     EXPECT_LT(worst, 1e-14 * initial.norm());
+}
+
+// Far too fast for the step (300 m/s: the sphere moves about a millimetre a step, the contact's
+// maxPenetration, half a 2 mm element): the sphere's surface
+// passes the block's nodes before any force acts, and the contact stops with the node and its
+// depth instead of pushing nodes out of the sphere's far side.
+TEST(ObjectContact, ATunnellingNodeStopsTheRunWithItsDepth)
+{
+    const mesh::HexMesh block = mesh::boxMesh({-0.005, -0.005, -0.006}, {0.01, 0.01, 0.006}, {5, 5, 3});
+    ExplicitSolver membrane(block, kRubber, SolverOptions{});
+    RigidObject sphere = RigidObject::solid(ObjectGeometry::sphere(0.003), 2000, {0.0, 0.0, 0.0031});
+    sphere.state.velocity = {0.0, 0.0, -300.0};
+    ObjectContact contact(block, membrane.nodalMasses(), rubberContact(0.002, 0.5, 0.2));
+    ObjectScene scene{std::move(membrane), sphere, std::move(contact), 0, {}};
+    scene.dt = 0.5 * std::min(scene.membrane.stableTimeStep(), scene.contact.stepLimit());
+    try {
+        for (int n = 0; n < 100; ++n) scene.step(Eigen::Vector3d::Zero());
+        FAIL() << "the sphere passed through the block unnoticed";
+    } catch (const std::runtime_error& e) {
+        std::cout << e.what() << "\n";
+        EXPECT_NE(std::string(e.what()).find("tunnelling"), std::string::npos);
+    }
 }
 
 // A 9 x 9 x 1 mm steel plate on a rubber slab clamped at its base, mu = 0.5. Its weight first

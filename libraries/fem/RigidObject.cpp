@@ -9,22 +9,6 @@
 
 namespace softgrain::fem {
 
-std::string toString(ObjectShape shape)
-{
-    switch (shape) {
-    case ObjectShape::sphere: return "sphere";
-    case ObjectShape::cylinder: return "cylinder";
-    case ObjectShape::box: return "box";
-    }
-    return "?";
-}
-
-const std::vector<std::string>& objectShapeNames()
-{
-    static const std::vector<std::string> names{"box", "cylinder", "sphere"};
-    return names;
-}
-
 ObjectGeometry ObjectGeometry::sphere(double radius)
 {
     if (!(radius > 0)) throw std::invalid_argument("sphere: the radius must be positive");

@@ -8,9 +8,6 @@
 // (ExplicitSolver::advanceRigidBodies), with the same averaged step: a contact force applied to
 // both the object and the membrane for the same step changes their momenta by exactly opposite
 // amounts.
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 
 #include "fem/RigidBody.hpp"
@@ -18,10 +15,6 @@
 namespace softgrain::fem {
 
 enum class ObjectShape { sphere, cylinder, box };
-
-// The names the dictionaries use, sorted (sphere, cylinder, box).
-std::string toString(ObjectShape shape);
-const std::vector<std::string>& objectShapeNames();
 
 // The surface seen from a point in the object's frame.
 struct SurfaceDistance {

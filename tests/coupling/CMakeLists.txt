@@ -1,4 +1,4 @@
-add_executable(couplingTests CoupledSolverTest.cpp)
+add_executable(couplingTests CoupledSolverTest.cpp ObjectInputTest.cpp)
 target_link_libraries(couplingTests PRIVATE softgrain::coupling GTest::gtest_main)
 target_compile_definitions(couplingTests PRIVATE GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>")
 add_dependencies(couplingTests gripperMesh)

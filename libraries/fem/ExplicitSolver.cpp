@@ -118,7 +118,7 @@ ExplicitSolver::ResidualWindow ExplicitSolver::residualWindowHere() const
         // The momenta the step carries (once, by a solve, before the first step of a run).
         if (state_.momentum.size() == mass_.size()) w.momentum = state_.momentum;
         else momentumOf(state_.velocity, w.momentum);
-        w.momentumDisplacement = NodalVectors(mass_.size());
+        w.momentumDisplacement = momentumDisplacement_.size() == mass_.size() ? momentumDisplacement_ : NodalVectors(mass_.size());
     }
     return w;
 }
@@ -177,14 +177,16 @@ double ExplicitSolver::relativeOutOfBalance() const
     const double alpha = dampingCoefficient();
     const NodalVectors& x = state_.position;
     const NodalVectors& v = state_.velocity;
-    // With selective mass scaling M (dv + alpha dx) = (p - p_w) + alpha sum dt p, M not diagonal
-    // (the window's momenta, carried by the step).
-    const bool scaled = massIsScaled() && w.momentum.size() == mass_.size() && state_.momentum.size() == mass_.size();
+    // With selective mass scaling M (dv + alpha dx) = (p - p_w) + alpha (q - q_w), M not diagonal:
+    // the momenta the step carries and their sum times dt (momentumDisplacement_).
+    const std::size_t n = mass_.size();
+    const bool scaled = massIsScaled() && w.momentum.size() == n && state_.momentum.size() == n && momentumDisplacement_.size() == n;
     const NodalVectors& p = state_.momentum;
+    const NodalVectors& q = momentumDisplacement_;
     double squared = 0;
     for (std::size_t i = 0; i < mass_.size(); ++i) {
         if (bodyOfNode_[i] >= 0) continue;
-        const Eigen::Vector3d mean = scaled ? Eigen::Vector3d(((p[i] - w.momentum[i]) + alpha * w.momentumDisplacement[i]) / span)
+        const Eigen::Vector3d mean = scaled ? Eigen::Vector3d(((p[i] - w.momentum[i]) + alpha * (q[i] - w.momentumDisplacement[i])) / span)
                                          : Eigen::Vector3d(mass_[i] * ((v[i] - w.velocity[i]) + alpha * (x[i] - w.position[i])) / span);
         for (int c = 0; c < 3; ++c)
             if (!(constrained_[i] & (1u << c))) squared += mean(c) * mean(c);

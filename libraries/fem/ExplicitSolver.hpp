@@ -147,7 +147,7 @@ public:
     // momentum balance M (dv + alpha dx) / dt of the window (the mass damping alpha of now; the
     // end board's nodes are left out): with the lumped mass no per-step work; with selective mass
     // scaling, whose M is not diagonal, M dv is the change of the momenta the step carries and
-    // M dx their sum times dt since the mark (six multiply-adds per node and step, where M dx
+    // M dx the change of their running sum times dt (three multiply-adds per node and step, where M dx
     // by a solve of H cost some 40 mass products at every progress line: on the 448 mm finger
     // more than the steps themselves). Falls back to the instantaneous value before any step of
     // the window; 0 when nothing loads the membrane.
@@ -324,11 +324,14 @@ private:
     double outOfBalance_ = 0, externalNorm_ = 0, reactionNorm_ = 0, kineticGrowth_ = 0;
     // The last two marks: the mean runs from the older one, so that it always spans at least one
     // interval between marks, however soon after a mark it is asked for.
-    // With selective mass scaling also the momenta at the mark and M dx since it.
+    // With selective mass scaling also the momenta and momentumDisplacement_ at the mark.
     struct ResidualWindow {
         double time = 0;
         NodalVectors position, velocity, momentum, momentumDisplacement;
     } residualWindow_, newerResidualWindow_;
+    // With selective mass scaling: sum dt p over the steps since the start or a restore (M x up to
+    // a constant), beside the positions; not part of the state (only its changes over a window count).
+    NodalVectors momentumDisplacement_;
     ResidualWindow residualWindowHere() const;   // a window marked now
     // Cache of the power-iteration limit and the element estimate it was computed with; reset
     // when boundary conditions change, saved with the state (SolverState).

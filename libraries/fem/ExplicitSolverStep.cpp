@@ -404,27 +404,24 @@ void ExplicitSolver::advancePositions(double dt, int threads)
     const std::size_t nNodes = mass_.size();
     NodalVectors& x = state_.position;
     NodalVectors& v = state_.velocity;
+    // With a scaled mass M x beside x, as sum dt p over the steps (the residual windows' M dx,
+    // relativeOutOfBalance): three multiply-adds per node.
+    const bool scaled = massIsScaled();
+    if (scaled && momentumDisplacement_.size() != nNodes) momentumDisplacement_ = NodalVectors(nNodes);
+    NodalVectors& q = momentumDisplacement_;
+    const NodalVectors& p = state_.momentum;
 #pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
     for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
         if (bodyOfNode_[i] >= 0) continue;
         x.x[i] += dt * v.x[i];
         x.y[i] += dt * v.y[i];
         x.z[i] += dt * v.z[i];
+        if (scaled) {
+            q.x[i] += dt * p.x[i];
+            q.y[i] += dt * p.y[i];
+            q.z[i] += dt * p.z[i];
+        }
     }
-    // The residual windows' M dx, beside dx (relativeOutOfBalance): the momenta of v_(n+1/2),
-    // three multiply-adds per node and window.
-    if (massIsScaled())
-        for (ResidualWindow* w : {&residualWindow_, &newerResidualWindow_})
-            if (w->momentumDisplacement.size() == nNodes) {
-                NodalVectors& q = w->momentumDisplacement;
-                const NodalVectors& p = state_.momentum;
-#pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
-                for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
-                    q.x[i] += dt * p.x[i];
-                    q.y[i] += dt * p.y[i];
-                    q.z[i] += dt * p.z[i];
-                }
-            }
     // A rigid body's nodes follow its pose; their velocities are the ones that take them there.
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const TiedBody& body = bodies_[b];
@@ -551,6 +548,7 @@ void ExplicitSolver::restoreState(const SolverState& state)
     // mean residual too small until its second mark).
     residualWindow_ = ResidualWindow();
     newerResidualWindow_ = ResidualWindow();
+    momentumDisplacement_ = NodalVectors();
 }
 
 } // namespace softgrain::fem

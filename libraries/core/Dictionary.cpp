@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "core/AtomicFile.hpp"
+#include "core/FileText.hpp"
 #include "core/Suggest.hpp"
 
 namespace softgrain::core {
@@ -23,15 +23,13 @@ public:
         const auto canonical = std::filesystem::weakly_canonical(file, ec);
         if (std::find(openFiles_.begin(), openFiles_.end(), canonical) != openFiles_.end())
             throw InputError(includedFrom, "#include", "include loop: '" + file.string() + "' is already being read");
-        std::ifstream in(file, std::ios::binary);
-        if (!in) {
+        const std::optional<std::string> text = readFileText(file);
+        if (!text) {
             if (includedFrom.file.empty()) throw InputError({file.string(), 0}, "", "cannot open dictionary file");
             throw InputError(includedFrom, "#include", "cannot open included file '" + file.string() + "'");
         }
-        std::stringstream buffer;
-        buffer << in.rdbuf();
         openFiles_.push_back(canonical);
-        parseText(into, buffer.str(), file.string());
+        parseText(into, *text, file.string());
         openFiles_.pop_back();
     }
 

@@ -1,11 +1,10 @@
 #include "coupling/DemStateFile.hpp"
 
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
+#include "core/FileText.hpp"
 #include "coupling/BinaryStream.hpp"
 
 namespace softgrain::coupling {
@@ -82,11 +81,9 @@ void writeDemState(const std::filesystem::path& file, const dem::DemState& s)
 
 dem::DemState readDemState(const std::filesystem::path& file)
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw core::InputError({file.string(), 0}, "", "cannot open the particles' restart state");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parseDemState(buffer.str(), file.string());
+    const std::optional<std::string> bytes = core::readFileText(file);
+    if (!bytes) throw core::InputError({file.string(), 0}, "", "cannot open the particles' restart state");
+    return parseDemState(*bytes, file.string());
 }
 
 dem::DemState parseDemState(const std::string& bytes, const std::string& file)

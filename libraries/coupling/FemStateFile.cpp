@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
+#include "core/FileText.hpp"
 #include "core/InputError.hpp"
 #include "coupling/BinaryStream.hpp"
 
@@ -72,11 +71,9 @@ void writeFemState(const std::filesystem::path& file, const fem::SolverState& s)
 
 fem::SolverState readFemState(const std::filesystem::path& file)
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw core::InputError({file.string(), 0}, "", "cannot open the membrane restart state");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parseFemState(buffer.str(), file.string());
+    const std::optional<std::string> bytes = core::readFileText(file);
+    if (!bytes) throw core::InputError({file.string(), 0}, "", "cannot open the membrane restart state");
+    return parseFemState(*bytes, file.string());
 }
 
 fem::SolverState parseFemState(const std::string& bytes, const std::string& file)

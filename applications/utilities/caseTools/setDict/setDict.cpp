@@ -12,15 +12,14 @@
 //
 // Usage
 //     setDict [-case DIR] -dict system/controlDict -entry quasiStatic/membraneDamping [-set VALUE | -remove]
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <regex>
-#include <sstream>
 
 #include "core/Application.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
+#include "core/FileText.hpp"
 
 using namespace softgrain;
 
@@ -45,14 +44,6 @@ std::optional<std::string> withValueReplaced(const std::string& text, int line, 
     if (!std::regex_search(code, match, entry)) return std::nullopt;
     const std::size_t valueStart = begin + static_cast<std::size_t>(match.position(3));
     return text.substr(0, valueStart) + value + text.substr(valueStart + static_cast<std::size_t>(match.length(3)));
-}
-
-std::string readText(const std::filesystem::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
 }
 
 } // namespace
@@ -108,7 +99,7 @@ int main(int argc, char* argv[])
         // A file with an #include keeps the canonical rewrite, which writes the included entries
         // into it: cases are copied (caseSweep) without the files they include.
         if (where && where->file == file.string()) {
-            const std::string original = readText(file);
+            const std::string original = core::readFileText(file).value_or("");
             if (original.find("#include") == std::string::npos) text = withValueReplaced(original, where->line, keyword, args.get("set"));
         }
         bool inPlace = false;

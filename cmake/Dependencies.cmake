@@ -26,7 +26,7 @@ add_library(gmsh::gmsh UNKNOWN IMPORTED)
 set_target_properties(gmsh::gmsh PROPERTIES IMPORTED_LOCATION ${GMSH_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${GMSH_INCLUDE_DIR})
 
-find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
+find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersGeneral FiltersSources IOXML IOLegacy)
 if(NOT VTK_FOUND)
   softgrain_missing("VTK 9" libvtk9-dev)
 endif()

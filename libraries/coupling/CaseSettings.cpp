@@ -1,6 +1,7 @@
 #include "coupling/CaseSettings.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -202,6 +203,13 @@ CaseSettings readCaseSettings(const core::Case& theCase, const core::Messages& m
     const auto actuation = Dictionary::readFile(theCase.constant("actuationProperties"));
     s.actuation = readActuation(actuation, messages);
     actuation.checkAllRead();
+
+    if (const auto objectFile = theCase.constant("objectProperties"); std::filesystem::exists(objectFile)) {
+        const auto object = Dictionary::readFile(objectFile);
+        const Eigen::Vector3d g(s.control.gravity.x, s.control.gravity.y, s.control.gravity.z);
+        s.object = readObject(object, g, messages);
+        object.checkAllRead();
+    }
     return s;
 }
 

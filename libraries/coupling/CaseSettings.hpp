@@ -14,6 +14,7 @@
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Messages.hpp"
+#include "coupling/ObjectInput.hpp"
 #include "dem/ContactModel.hpp"
 #include "dem/Material.hpp"
 #include "dem/Vec3.hpp"
@@ -177,6 +178,8 @@ struct CaseSettings {
     dem::ContactModelSelection contactSelection;
     dem::ContactModel contact;
     ActuationSettings actuation;
+    // constant/objectProperties, when the case has one: the object a gripper grasps.
+    std::optional<ObjectSettings> object;
 };
 
 // Prints what it selects ("Selecting ...") to messages, which the settings keep for the solver.

@@ -12,6 +12,7 @@
 #include "dem/TimeStep.hpp"
 #include "fem/Eigenstrain.hpp"
 #include "fem/HexGeometry.hpp"
+#include "mesh/MeshParts.hpp"
 
 namespace softgrain::coupling {
 namespace {
@@ -70,18 +71,25 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.threads = 0;
     fem_ = std::make_unique<fem::ExplicitSolver>(mesh_, settings_.membrane.material, options);
     if (!settings_.boundary.fixedGroup.empty()) fem_->fixNodes(mesh_.nodesOf(settings_.boundary.fixedGroup));
-    if (!settings_.boundary.endBoardGroup.empty()) {
-        const auto tipNodes = mesh_.nodesOf(settings_.boundary.endBoardGroup);
-        Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
-        for (auto n : tipNodes) {
-            low = low.cwiseMin(mesh_.nodes[n]);
-            high = high.cwiseMax(mesh_.nodes[n]);
+    nodeParts_ = mesh::nodeParts(mesh_);
+    partCount_ = nodeParts_.empty() ? 0 : static_cast<std::size_t>(*std::max_element(nodeParts_.begin(), nodeParts_.end())) + 1;
+    // One end board per finger: a gripper's fingers share no node, and one board over all their
+    // tips would tie them together.
+    if (!settings_.boundary.endBoardGroup.empty())
+        for (const auto& tipNodes : mesh::splitByPart(mesh_.nodesOf(settings_.boundary.endBoardGroup), nodeParts_)) {
+            // The board's box in the finger's own frame: its axes from the tip face's plane (a
+            // gripper turns its fingers about its axis).
+            Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
+            for (auto n : tipNodes) {
+                low = low.cwiseMin(mesh_.nodes[n]);
+                high = high.cwiseMax(mesh_.nodes[n]);
+            }
+            const double t = settings_.endBoard.thickness;
+            const Eigen::Vector3d size(high.x() - low.x(), high.y() - low.y(), t);
+            const Eigen::Vector3d centre(0.5 * (low.x() + high.x()), 0.5 * (low.y() + high.y()), low.z() - 0.5 * t);
+            endBoards_.push_back(fem_->tieRigidBody(tipNodes, fem::RigidBodyProperties::box(settings_.endBoard.density, size, centre)));
         }
-        const double t = settings_.endBoard.thickness;
-        const Eigen::Vector3d size(high.x() - low.x(), high.y() - low.y(), t);
-        const Eigen::Vector3d centre(0.5 * (low.x() + high.x()), 0.5 * (low.y() + high.y()), low.z() - 0.5 * t);
-        endBoard_ = fem_->tieRigidBody(tipNodes, fem::RigidBodyProperties::box(settings_.endBoard.density, size, centre));
-    }
+    if (!endBoards_.empty()) endBoard_ = endBoards_.front();
     const Eigen::Vector3d g(settings_.control.gravity.x, settings_.control.gravity.y, settings_.control.gravity.z);
     if (g.squaredNorm() > 0) fem_->addGravity(g, settings_.membrane.density);
 
@@ -110,6 +118,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
 
     for (const auto& hex : mesh_.hexes) membraneVolume_ += fem::uniformGradient(fem::gatherNodes(mesh_.nodes, hex)).volume;
     setUpActuation();
+    setUpObject();
     chooseTimeSteps();
     // Forces of the initial state: the first sub-step's kick uses them, and stage 2 passes on
     // the reaction of exactly the force each kick used.
@@ -163,6 +172,34 @@ void CoupledSolver::setUpActuation()
     }
 }
 
+void CoupledSolver::setUpObject()
+{
+    if (!settings_.object) return;
+    object_ = settings_.object->object;
+    objectContact_ = std::make_unique<fem::ObjectContact>(mesh_, fem_->nodalMasses(), settings_.object->contact, nodeParts_);
+    objectLoad_.parts.resize(objectContact_->partCount());
+    settings_.messages.info("Object contact: %zu boundary nodes of %zu membrane part%s, stable step %.3g s\n", objectContact_->nodeCount(), partCount_,
+                            partCount_ == 1 ? "" : "s", objectContact_->stepLimit());
+}
+
+double CoupledSolver::objectStepLimit() const
+{
+    return objectContact_ ? settings_.control.timeStep.femSafetyFactor * objectContact_->stepLimit() : std::numeric_limits<double>::infinity();
+}
+
+ObjectState CoupledSolver::objectState() const
+{
+    if (!object_) return {};
+    return {object_->state, objectContact_->springs()};
+}
+
+void CoupledSolver::restoreObject(const ObjectState& state)
+{
+    if (!object_) throw SimulationFailure("restart: the state has an object, the case none (constant/objectProperties)");
+    object_->state = state.body;
+    objectContact_->restoreSprings(state.springs);
+}
+
 void CoupledSolver::chooseTimeSteps()
 {
     const auto& t = settings_.control.timeStep;
@@ -170,7 +207,7 @@ void CoupledSolver::chooseTimeSteps()
     const dem::ParticleData& particles = std::as_const(*dem_).particles(); // a read: no repack at the next step
     steps_.rayleigh = particles.size() ? dem::rayleighTimeStep(particles, dem_->materials()) : 1.0;
     steps_.femCritical = fem_->criticalTimeStep();
-    const double femStable = fem_->stableTimeStep();
+    const double femStable = std::min(fem_->stableTimeStep(), objectStepLimit());
     if (t.automatic && t.autoSubCycles) {
         // The membrane's step, and as many DEM sub-steps in it as keep the DEM step at its factor
         // of the Rayleigh step (a scaled membrane mass allows several times the 10 of the paper).
@@ -243,7 +280,7 @@ bool CoupledSolver::updateTimeSteps()
     // the limit: it is taken per contact (a node may carry several), and a contact may stiffen
     // fourfold before the next check (a particle pushed in; at 0.9 of it the 1.5 mm finger
     // inverted an element right after its overlap had doubled within 140 cycles).
-    const double contactStable = 0.5 * dem_->wallContactStepLimit(wallIndex_);
+    const double contactStable = std::min(0.5 * dem_->wallContactStepLimit(wallIndex_), objectStepLimit());
     stepLimitedByContact_ = contactStable < membraneStable;
     const double stable = std::min(membraneStable, contactStable);
     // (A contact that stiffens without end is a particle pressed ever deeper: the overlap check's.)
@@ -297,8 +334,20 @@ void CoupledSolver::advanceCycle(double femStep)
     demStepsTaken_ += steps_.subCycles;
     // 3. Their mean reaction loads the membrane.
     contactReaction_->loadMembrane(*fem_);
-    // 4. One FEM step.
+    // 4. The object's contact forces at x_n join them.
+    if (object_) {
+        try {
+            objectLoad_ = objectContact_->apply(*object_, fem_->positions(), fem_->velocities(), femStep, fem_->nextStepLoads());
+        } catch (const std::runtime_error& e) {
+            throw SimulationFailure("the object's contact failed at t = " + std::to_string(time()) + " s: " + e.what());
+        }
+    }
+    // 5. One FEM step; the object takes the opposite forces for the same averaged step, so that
+    //    the momentum the membrane gains is the one the object loses.
+    const double startTime = time();
+    const double dtAverage = cycles() == 0 ? 0.5 * femStep : 0.5 * (fem_->previousStep() + femStep);
     fem_->step(femStep);
+    if (object_) object_->advance(objectLoad_.force + object_->appliedLoad(startTime), objectLoad_.torque, dtAverage, femStep, startTime);
     // Every cycle, not with the other health checks: a collapsing cell inverts within a few
     // cycles, and the check reads only the step's own element results.
     checkCollapse();

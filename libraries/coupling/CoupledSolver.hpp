@@ -1,20 +1,25 @@
 #pragma once
 // The coupled DEM-FEM solver. One coupling cycle is four plain stages (as in Chrono's DEM-FEA
-// co-simulation):
+// co-simulation), and a fifth when the case has an object to grasp:
 //   1. the DEM wall takes the membrane's current surface (positions and velocities);
 //   2. N DEM sub-steps of the particles against that surface, summing the wall's node reactions;
 //   3. the mean reaction goes to the membrane's nodes as external loads;
-//   4. one FEM step of N times the DEM step.
+//   4. the object's contact forces on the membrane's boundary nodes join them (fem::ObjectContact);
+//   5. one FEM step of N times the DEM step, and the object's step under the opposite forces.
 // Between cycles the actuation (eigenstrain, particle growth, pressure) follows its ramp in time.
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "coupling/CaseSettings.hpp"
 #include "coupling/ContactReaction.hpp"
 #include "coupling/MembraneWall.hpp"
 #include "dem/DemSimulation.hpp"
+#include "coupling/ObjectStateFile.hpp"
 #include "fem/ExplicitSolver.hpp"
+#include "fem/ObjectContact.hpp"
+#include "fem/RigidObject.hpp"
 #include "fem/SurfaceSelfContact.hpp"
 #include "mesh/HexMesh.hpp"
 
@@ -133,8 +138,20 @@ public:
     dem::DemSimulation& dem() { return *dem_; }
     const mesh::HexMesh& mesh() const { return mesh_; }
     const CaseSettings& settings() const { return settings_; }
-    // The end board's rigid-body index, when the case has one.
+    // The end board's rigid-body index, when the case has one (a gripper of several fingers: the
+    // first finger's; endBoards() lists them all, one per finger).
     std::optional<std::size_t> endBoard() const { return endBoard_; }
+    const std::vector<std::size_t>& endBoards() const { return endBoards_; }
+    // The membrane's separate pieces (a gripper's fingers): the part of each node, and how many.
+    std::span<const int> nodeParts() const { return nodeParts_; }
+    std::size_t partCount() const { return partCount_; }
+    // The grasped object (constant/objectProperties), if any, and the contact load of the last
+    // cycle (on the object, from the membrane, by finger).
+    const fem::RigidObject* object() const { return object_ ? &*object_ : nullptr; }
+    const fem::ObjectLoad& objectLoad() const { return objectLoad_; }
+    // Restart: the object's pose, velocities and contact springs (<time>/object.state).
+    ObjectState objectState() const;
+    void restoreObject(const ObjectState& state);
     // The masses as simulated (particle density scaling applied) over the physical ones.
     double particleDensityScaling() const { return settings_.control.quasiStatic.particleDensityScaling; }
 
@@ -155,6 +172,16 @@ private:
     std::unique_ptr<fem::SurfaceSelfContact> selfContact_;
     std::size_t wallIndex_ = 0;
     std::optional<std::size_t> endBoard_;
+    std::vector<std::size_t> endBoards_;
+    std::vector<int> nodeParts_;
+    std::size_t partCount_ = 0;
+    std::optional<fem::RigidObject> object_;
+    std::unique_ptr<fem::ObjectContact> objectContact_;
+    fem::ObjectLoad objectLoad_;
+    // The stable step of the object's contact (its stiffest node against the object, at the
+    // membrane's safety factor); infinite without an object.
+    double objectStepLimit() const;
+    void setUpObject();
     TimeSteps steps_;
     std::vector<std::string> chamberGroups_;
     double membraneVolume_ = 0;   // reference volume, for the hourglass check's energy floor

@@ -36,7 +36,16 @@ const std::array<ObjectMotionEntry, 2> kObjectMotions{{{"free", fem::ObjectMotio
 
 } // namespace
 
-ObjectSettings readObject(const Dictionary& d, const core::Messages& out)
+fem::VectorRamp readRamp(const Dictionary& d, std::string_view valueKeyword)
+{
+    fem::VectorRamp ramp;
+    ramp.value = d.get<Eigen::Vector3d>(valueKeyword);
+    ramp.startTime = d.found("startTime") ? d.getInRange("startTime", 0.0, 1e30) : 0.0;
+    ramp.rampTime = d.found("rampTime") ? d.getInRange("rampTime", 0.0, 1e30) : 0.0;
+    return ramp;
+}
+
+ObjectSettings readObject(const Dictionary& d, const Eigen::Vector3d& gravity, const core::Messages& out)
 {
     ObjectSettings s;
     const ObjectShapeEntry& shape = core::selectByName(d, "shape", "object shape", kObjectShapes, out);
@@ -49,10 +58,15 @@ ObjectSettings readObject(const Dictionary& d, const core::Messages& out)
     if (d.found("orientation")) s.object.state.rotation = fem::rotationFromVector(d.get<Eigen::Vector3d>("orientation"));
     s.object.motion = core::selectByName(d, "motion", "object motion", kObjectMotions, out, "free").motion;
     if (s.object.motion == fem::ObjectMotion::prescribed) {
-        s.object.prescribedVelocity = d.subDict("prescribed").get<Eigen::Vector3d>("velocity");
-        s.object.state.velocity = s.object.prescribedVelocity;
+        s.object.prescribed = readRamp(d.subDict("prescribed"), "velocity");
+        s.object.state.velocity = s.object.prescribed.at(0.0);
+        for (const char* freeOnly : {"releaseTime", "pull", "gravity"})
+            if (d.found(freeOnly)) throw d.error(freeOnly, "expected only with motion free (a prescribed object follows prescribed/velocity)");
     } else {
         d.allowUnread("prescribed");
+        s.object.releaseTime = d.found("releaseTime") ? d.getInRange("releaseTime", 0.0, 1e30) : 0.0;
+        s.object.gravity = d.found("gravity") ? d.get<Eigen::Vector3d>("gravity") : gravity;
+        if (d.found("pull")) s.object.pull = readRamp(d.subDict("pull"), "force");
     }
     const Dictionary& c = d.subDict("contact");
     s.contact.normalStiffness = c.getPositive("stiffness");

@@ -7,7 +7,17 @@
 //   centre      (0 0 -0.14);            // m
 //   orientation (0 0 0);                // rotation vector (axis times angle, rad); optional
 //   motion      free;                   // free | prescribed
-//   prescribed  { velocity (0 0 -0.01); }   // m/s, with motion prescribed
+//   releaseTime 0.3;                    // s, motion free: held at rest until then; optional (0)
+//   gravity     (0 0 -9.81);            // m/s^2, motion free: its weight from the release;
+//                                       // optional (controlDict's gravity)
+//   pull        { force (0 0 -2); startTime 0.35; rampTime 0.2; }   // N, motion free: a load
+//                                       // ramped on the released object; optional
+//   prescribed                          // motion prescribed: at rest until startTime, then the
+//   {                                   // velocity, reached linearly over rampTime
+//       velocity  (0 0 -0.01);          // m/s
+//       startTime 0.3;                  // s, optional (0)
+//       rampTime  0.01;                 // s, optional (0: at once)
+//   }
 //   contact
 //   {
 //       stiffness      1e10;            // Pa/m: contact pressure per unit penetration
@@ -29,6 +39,7 @@ struct ObjectSettings {
     fem::ObjectContactLaw contact;
 };
 
-ObjectSettings readObject(const core::Dictionary& dict, const core::Messages& out);
+// gravity: controlDict's, the object's weight unless the file gives its own.
+ObjectSettings readObject(const core::Dictionary& dict, const Eigen::Vector3d& gravity, const core::Messages& out);
 
 } // namespace softgrain::coupling

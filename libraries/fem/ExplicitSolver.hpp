@@ -155,6 +155,8 @@ public:
     double relativeOutOfBalance() const;
     const RigidBodyState& rigidBody(std::size_t index) const { return state_.rigidBodies.at(index); }
     std::span<const double> nodalMasses() const { return mass_; }
+    // t_n - t_(n-1): the last step taken (0 before the first).
+    double previousStep() const { return state_.previousStep; }
     // The mass a point force on each node moves: the lumped mass, or with selective mass scaling
     // a lower bound on 1 / (M^-1)_ii (SelectiveMass::pointLoadMass), what a contact sees.
     std::span<const double> pointLoadMasses() const;

@@ -1,16 +1,20 @@
 #include "fem/ObjectContact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include "mesh/BoundaryFaces.hpp"
 
 namespace softgrain::fem {
 
-ObjectContact::ObjectContact(const mesh::HexMesh& mesh, std::span<const double> nodalMasses, const ObjectContactLaw& law) : law_(law)
+ObjectContact::ObjectContact(const mesh::HexMesh& mesh, std::span<const double> nodalMasses, const ObjectContactLaw& law, std::span<const int> nodePart)
+    : law_(law)
 {
+    if (!nodePart.empty() && nodePart.size() != mesh.nodes.size()) throw std::invalid_argument("object contact: one part per mesh node");
     if (!(law.normalStiffness > 0)) throw std::invalid_argument("object contact: the normal stiffness must be positive");
     if (!(law.friction >= 0) || !(law.dampingRatio >= 0)) throw std::invalid_argument("object contact: friction and damping must be >= 0");
     if (nodalMasses.size() != mesh.nodes.size()) throw std::invalid_argument("object contact: one mass per mesh node");
@@ -30,11 +34,26 @@ ObjectContact::ObjectContact(const mesh::HexMesh& mesh, std::span<const double> 
     mass_.reserve(node_.size());
     for (const auto n : node_) mass_.push_back(nodalMasses[static_cast<std::size_t>(n)]);
     slip_.assign(node_.size(), Eigen::Vector3d::Zero());
+    part_.assign(node_.size(), 0);
+    for (std::size_t k = 0; k < node_.size() && !nodePart.empty(); ++k) {
+        part_[k] = nodePart[static_cast<std::size_t>(node_[k])];
+        if (part_[k] < 0) throw std::invalid_argument("object contact: a part index must be >= 0");
+        partCount_ = std::max(partCount_, static_cast<std::size_t>(part_[k]) + 1);
+    }
+}
+
+void ObjectContact::restoreSprings(std::vector<Eigen::Vector3d> springs)
+{
+    if (springs.size() != slip_.size())
+        throw std::runtime_error("object contact: the restart state has " + std::to_string(springs.size()) + " tangential springs, the membrane's boundary "
+                                 + std::to_string(slip_.size()) + " nodes");
+    slip_ = std::move(springs);
 }
 
 ObjectLoad ObjectContact::apply(const RigidObject& object, const NodalVectors& x, const NodalVectors& v, double dt, NodalVectors& nodeForces)
 {
     ObjectLoad load;
+    load.parts.resize(partCount_);
     const double reach = object.geometry.boundingRadius();
     for (std::size_t k = 0; k < node_.size(); ++k) {
         const auto n = static_cast<std::size_t>(node_[k]);
@@ -84,6 +103,11 @@ ObjectLoad ObjectContact::apply(const RigidObject& object, const NodalVectors& x
         load.area += area_[k];
         load.normalForce += normalForce;
         load.largestPenetration = std::max(load.largestPenetration, depth);
+        PartContact& part = load.parts[static_cast<std::size_t>(part_[k])];
+        part.force -= force;
+        ++part.contacts;
+        part.area += area_[k];
+        part.normalForce += normalForce;
     }
     return load;
 }

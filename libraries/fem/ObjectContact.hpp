@@ -39,6 +39,14 @@ struct ObjectContactLaw {
     double maxPenetration = std::numeric_limits<double>::infinity();   // m: deeper is tunnelling
 };
 
+// One part of the membrane (a finger of a gripper) against the object.
+struct PartContact {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   // on the object, from this part
+    std::size_t contacts = 0;                          // its nodes in contact
+    double area = 0;                                   // their tributary area, m^2
+    double normalForce = 0;                            // N
+};
+
 // What the object receives from the membrane in one evaluation, and how the contact stands.
 struct ObjectLoad {
     Eigen::Vector3d force = Eigen::Vector3d::Zero();    // on the object
@@ -48,11 +56,14 @@ struct ObjectLoad {
     double area = 0;                                    // their tributary area, m^2
     double normalForce = 0;                             // sum of the nodes' normal forces, N
     double largestPenetration = 0;                      // m
+    std::vector<PartContact> parts;                     // by part (ObjectContact's nodePart)
 };
 
 class ObjectContact {
 public:
-    ObjectContact(const mesh::HexMesh& mesh, std::span<const double> nodalMasses, const ObjectContactLaw& law);
+    // nodePart: for each mesh node the part (0, 1, ...: a gripper's finger) its contact is booked
+    // to; empty: one part.
+    ObjectContact(const mesh::HexMesh& mesh, std::span<const double> nodalMasses, const ObjectContactLaw& law, std::span<const int> nodePart = {});
 
     // The contact forces of the state (x_n, v_(n-1/2)) added to nodeForces, and their reaction on
     // the object. The tangential springs advance by dt times the relative tangential velocity.
@@ -65,12 +76,18 @@ public:
     [[nodiscard]] double stepLimit() const;
     [[nodiscard]] std::size_t nodeCount() const { return node_.size(); }
     [[nodiscard]] const ObjectContactLaw& law() const { return law_; }
+    [[nodiscard]] std::size_t partCount() const { return partCount_; }
+    // Restart: the tangential springs, one per boundary node in nodeCount() order.
+    [[nodiscard]] const std::vector<Eigen::Vector3d>& springs() const { return slip_; }
+    void restoreSprings(std::vector<Eigen::Vector3d> springs);
 
 private:
     ObjectContactLaw law_;
     std::vector<std::int32_t> node_;        // boundary nodes
     std::vector<double> area_, mass_;       // per boundary node
     std::vector<Eigen::Vector3d> slip_;     // per boundary node: the tangential spring (0: no contact)
+    std::vector<int> part_;                 // per boundary node
+    std::size_t partCount_ = 1;
 };
 
 } // namespace softgrain::fem

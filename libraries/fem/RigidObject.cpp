@@ -133,10 +133,20 @@ Eigen::Vector3d RigidObject::velocityAt(const Eigen::Vector3d& worldPoint) const
     return state.velocity + state.angularVelocity.cross(worldPoint - state.centre);
 }
 
-void RigidObject::advance(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double dtAverage, double dt)
+Eigen::Vector3d VectorRamp::at(double t) const
+{
+    if (t < startTime) return Eigen::Vector3d::Zero();
+    if (rampTime <= 0 || t >= startTime + rampTime) return value;
+    return value * ((t - startTime) / rampTime);
+}
+
+void RigidObject::advance(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double dtAverage, double dt, double time)
 {
     if (motion == ObjectMotion::prescribed) {
-        state.velocity = prescribedVelocity;
+        state.velocity = prescribed.at(time + 0.5 * dt);
+        state.angularVelocity.setZero();
+    } else if (!movesFreely(time)) {
+        state.velocity.setZero();
         state.angularVelocity.setZero();
     } else {
         const Eigen::Matrix3d inertiaWorld = state.rotation * inertia * state.rotation.transpose();

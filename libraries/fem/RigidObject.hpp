@@ -43,12 +43,30 @@ struct ObjectGeometry {
 
 enum class ObjectMotion { free, prescribed };
 
+// A vector that is zero until startTime, then rises linearly to `value` over rampTime (0: at
+// once) and stays there: a prescribed object's velocity, or the pull on a free one.
+struct VectorRamp {
+    Eigen::Vector3d value = Eigen::Vector3d::Zero();
+    double startTime = 0, rampTime = 0;
+    [[nodiscard]] Eigen::Vector3d at(double t) const;
+};
+
 struct RigidObject {
     ObjectGeometry geometry;
     double mass = 0;
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();   // about the centre, object axes
     ObjectMotion motion = ObjectMotion::free;
-    Eigen::Vector3d prescribedVelocity = Eigen::Vector3d::Zero();   // prescribed motion: a translation
+    VectorRamp prescribed;   // motion prescribed: the velocity of its translation
+    // Motion free: held at rest until this time (while the fingers close on it), then free under
+    // its contacts, its weight (mass times `gravity`) and the pull.
+    double releaseTime = 0;
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+    VectorRamp pull;   // N, a load on a free object (a grasp's pull test)
+    // The load on the object besides its contacts at time t (weight and pull, once released).
+    [[nodiscard]] Eigen::Vector3d appliedLoad(double t) const
+    {
+        return movesFreely(t) ? Eigen::Vector3d(mass * gravity + pull.at(t)) : Eigen::Vector3d::Zero();
+    }
     RigidBodyState state;   // pose and half-step velocities, as the tied rigid bodies'
 
     // A solid object of the given density at `centre`, axes along the world's, at rest.
@@ -58,10 +76,13 @@ struct RigidObject {
     [[nodiscard]] SurfaceDistance distanceTo(const Eigen::Vector3d& worldPoint) const;
     // Velocity of the object's material point at `worldPoint` (half step).
     [[nodiscard]] Eigen::Vector3d velocityAt(const Eigen::Vector3d& worldPoint) const;
-    // One central-difference step under `force` and `torque` (about the centre, world axes) at
-    // t_n: v_(n+1/2) = v_(n-1/2) + dtAverage F / m, then the pose to t_(n+1). Gravity, if any, is
-    // in `force`. A prescribed object keeps its velocity and takes no force.
-    void advance(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double dtAverage, double dt);
+    // One central-difference step from t_n = `time` under `force` and `torque` (about the centre,
+    // world axes): v_(n+1/2) = v_(n-1/2) + dtAverage F / m, then the pose to t_(n+1). Gravity, if
+    // any, is in `force`. A prescribed object takes its path's velocity at t_n + dt/2 and no
+    // force; a free one before its releaseTime stays at rest.
+    void advance(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double dtAverage, double dt, double time = 0);
+    // Whether contact forces move the object at time t (free and released).
+    [[nodiscard]] bool movesFreely(double t) const { return motion == ObjectMotion::free && t >= releaseTime; }
     [[nodiscard]] Eigen::Vector3d momentum() const { return mass * state.velocity; }
     // Angular momentum about the world origin.
     [[nodiscard]] Eigen::Vector3d angularMomentum() const;

@@ -8,12 +8,19 @@
 #include "core/AtomicFile.hpp"
 
 #include <vtkCellArray.h>
+#include <vtkCubeSource.h>
+#include <vtkCylinderSource.h>
+#include <vtkSphereSource.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -114,6 +121,49 @@ void writeParticlesVtp(const std::filesystem::path& file, std::span<const double
     cloud->SetVerts(vertices);
     addArrays(cloud->GetPointData(), pointData, x.size(), "point");
     writeAtomically<vtkXMLPolyDataWriter>(file, cloud.GetPointer());
+}
+
+void writeObjectVtp(const std::filesystem::path& file, const ObjectSurface& object)
+{
+    vtkSmartPointer<vtkPolyDataAlgorithm> source;
+    switch (object.shape) {
+    case ObjectSurface::Shape::sphere: {
+        vtkNew<vtkSphereSource> sphere;
+        sphere->SetRadius(object.radius);
+        sphere->SetThetaResolution(48);
+        sphere->SetPhiResolution(24);
+        source = sphere.GetPointer();
+        break;
+    }
+    case ObjectSurface::Shape::cylinder: {
+        vtkNew<vtkCylinderSource> cylinder;   // along its own y: turned onto the object's z below
+        cylinder->SetRadius(object.radius);
+        cylinder->SetHeight(object.length);
+        cylinder->SetResolution(48);
+        source = cylinder.GetPointer();
+        break;
+    }
+    case ObjectSurface::Shape::box: {
+        vtkNew<vtkCubeSource> box;
+        box->SetXLength(object.size[0]);
+        box->SetYLength(object.size[1]);
+        box->SetZLength(object.size[2]);
+        source = box.GetPointer();
+        break;
+    }
+    }
+    // World = centre + R (object frame); VTK's transform is post-multiplied in the order given.
+    const double* r = object.rotation;
+    const double matrix[16] = {r[0], r[1], r[2], object.centre[0], r[3], r[4], r[5], object.centre[1],
+                               r[6], r[7], r[8], object.centre[2], 0,    0,    0,    1};
+    vtkNew<vtkTransform> pose;
+    pose->SetMatrix(matrix);
+    if (object.shape == ObjectSurface::Shape::cylinder) pose->RotateX(90);   // VTK's y axis onto the object's z
+    vtkNew<vtkTransformPolyDataFilter> placed;
+    placed->SetInputConnection(source->GetOutputPort());
+    placed->SetTransform(pose);
+    placed->Update();
+    writeAtomically<vtkXMLPolyDataWriter>(file, placed->GetOutput());
 }
 
 void writePvd(const std::filesystem::path& file, std::span<const SeriesEntry> entries)

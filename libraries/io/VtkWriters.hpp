@@ -25,6 +25,17 @@ void writeQuadsVtu(const std::filesystem::path& file, const mesh::NodeCoordinate
 void writeParticlesVtp(const std::filesystem::path& file, std::span<const double> x, std::span<const double> y,
                        std::span<const double> z, std::span<const DataArray> pointData = {});
 
+// A rigid object's surface for ParaView, from its analytic shape (fem::ObjectGeometry) placed at
+// its pose: VTK's own sphere, cylinder and cube sources, turned and moved.
+struct ObjectSurface {
+    enum class Shape { sphere, cylinder, box } shape = Shape::sphere;
+    double radius = 0, length = 0;            // sphere, cylinder (its axis the object's z)
+    double size[3] = {0, 0, 0};               // box edges along the object's axes
+    double centre[3] = {0, 0, 0};
+    double rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};   // object axes to world, row by row
+};
+void writeObjectVtp(const std::filesystem::path& file, const ObjectSurface& object);
+
 struct SeriesEntry {
     double time;
     std::string file;   // relative to the .pvd

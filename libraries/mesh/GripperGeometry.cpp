@@ -1,6 +1,7 @@
 #include "mesh/GripperGeometry.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace softgrain::mesh {
 
@@ -45,6 +46,23 @@ std::vector<int> GripperGeometry::cells(const std::vector<double>& breaks) const
     return counts;
 }
 
+Eigen::Vector3d GripperGeometry::place(int finger, const Eigen::Vector3d& p) const
+{
+    if (fingers == 1) return p;
+    const double angle = 2 * std::numbers::pi * finger / fingers, c = std::cos(angle), s = std::sin(angle);
+    // Radially out along the finger's x, centred in its depth y.
+    const double radial = palmRadius + p.x(), tangential = p.y() - 0.5 * b;
+    return {c * radial - s * tangential, s * radial + c * tangential, p.z()};
+}
+
+Eigen::Vector3d GripperGeometry::local(int finger, const Eigen::Vector3d& w) const
+{
+    if (fingers == 1) return w;
+    const double angle = 2 * std::numbers::pi * finger / fingers, c = std::cos(angle), s = std::sin(angle);
+    const double radial = c * w.x() + s * w.y(), tangential = -s * w.x() + c * w.y();
+    return {radial - palmRadius, tangential + 0.5 * b, w.z()};
+}
+
 GripperGeometry GripperGeometry::read(const core::Dictionary& dict)
 {
     GripperGeometry g;
@@ -77,6 +95,19 @@ GripperGeometry GripperGeometry::read(const core::Dictionary& dict)
             throw dict.error(dict.found(c.keyword) ? c.keyword : "elementSize",
                              "a cavity dimension (" + std::to_string(c.size) + " m, from " + c.keyword + ") is narrower than elementSize = "
                                  + std::to_string(g.elementSize) + " m: reduce elementSize or widen the cavity");
+    if (dict.found("gripper")) {
+        const core::Dictionary& gripper = dict.subDict("gripper");
+        g.fingers = gripper.get<int>("fingers");
+        if (g.fingers < 2 || g.fingers > 4)
+            throw gripper.error("fingers", "expected 2, 3 or 4 fingers (one finger: leave the gripper sub-dictionary out), found " + std::to_string(g.fingers));
+        g.palmRadius = gripper.getPositive("palmRadius");
+        // Neighbouring fingers must not overlap at the palm: the half-depth b/2 of each at the
+        // inner face, turned by 2 pi / fingers.
+        const double halfAngle = std::numbers::pi / g.fingers;
+        if (g.fingers > 2 && g.palmRadius * std::tan(halfAngle) < 0.5 * g.b)
+            throw gripper.error("palmRadius", "the fingers overlap at the palm: with " + std::to_string(g.fingers) + " fingers of depth b = "
+                                                  + std::to_string(g.b) + " m the palm radius must be at least " + std::to_string(0.5 * g.b / std::tan(halfAngle)) + " m");
+    }
     const double longest = std::max({g.width(), g.b, g.L});
     const double cellsAlong = longest / g.elementSize * (1 << g.refinement);
     if (cellsAlong > 2000)

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/Dictionary.hpp"
 
 namespace softgrain::mesh {
@@ -34,6 +36,18 @@ struct GripperGeometry {
     double elementSize = 0.002;
     int wallCells = 2;
     int refinement = 0;
+
+    // A gripper of several such fingers (the sub-dictionary gripper { fingers N; palmRadius r; }):
+    // the fingers hang from a palm at z = 0, spread evenly about the gripper's axis (the z axis),
+    // each turned so that its chamber 1 faces the axis, the inner face (x = 0 of the finger's own
+    // frame) at palmRadius from it. Finger k (0-based) sits at the angle 2 pi k / fingers, its own
+    // x axis pointing radially outward. One finger: the finger's own frame, unmoved.
+    int fingers = 1;
+    double palmRadius = 0;
+    // A point of the finger's own frame (the single finger's coordinates) placed as finger k.
+    [[nodiscard]] Eigen::Vector3d place(int finger, const Eigen::Vector3d& local) const;
+    // Back into the finger's own frame.
+    [[nodiscard]] Eigen::Vector3d local(int finger, const Eigen::Vector3d& world) const;
 
     double width() const;                 // outer width in x
     std::vector<Box> cavities() const;    // one per chamber, chamber1 first

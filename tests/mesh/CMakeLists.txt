@@ -1,4 +1,4 @@
-add_executable(meshTests GripperMeshTest.cpp MshReaderTest.cpp)
+add_executable(meshTests GripperMeshTest.cpp GripperLayoutTest.cpp MshReaderTest.cpp)
 target_link_libraries(meshTests PRIVATE softgrain::mesh softgrain::core GTest::gtest_main)
 target_compile_definitions(meshTests PRIVATE GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>")
 add_dependencies(meshTests gripperMesh)

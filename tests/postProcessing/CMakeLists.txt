@@ -1,6 +1,6 @@
 # Post-processing tests: the library's computations directly, and the utilities end to end on
 # synthetic cases (gripperMesh's mesh moved by a known motion; see SyntheticCase.hpp).
-add_executable(postProcessingTests SyntheticCase.cpp TipAndVolumeTest.cpp BenderTheoryTest.cpp PlotCaseTest.cpp ElementStrainTest.cpp)
+add_executable(postProcessingTests SyntheticCase.cpp TipAndVolumeTest.cpp BenderTheoryTest.cpp PlotCaseTest.cpp ElementStrainTest.cpp HoldingForceTest.cpp)
 target_link_libraries(postProcessingTests PRIVATE softgrain::postProcessing GTest::gtest_main)
 target_compile_definitions(postProcessingTests PRIVATE
   GRIPPER_MESH_EXE="$<TARGET_FILE:gripperMesh>"

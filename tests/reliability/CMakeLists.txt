@@ -54,7 +54,7 @@ add_custom_target(reliabilityErrorsDoc
   COMMENT "Running every reliability case; the table is in ${CMAKE_CURRENT_BINARY_DIR}/errors-table.md")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults.py)
-  foreach(fault sigtermRestart sigkillRestart secondSolverRefused fullDisk existingResults restartMatchesUninterrupted restartDuringHold)
+  foreach(fault sigtermRestart sigkillRestart secondSolverRefused fullDisk existingResults restartMatchesUninterrupted restartDuringHold restartWithObject)
     add_test(NAME reliability.fault.${fault}
              COMMAND ${SOFTGRAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults.py ${reliability_app_args} ${fault} ${CMAKE_CURRENT_BINARY_DIR}/faults)
     set_tests_properties(reliability.fault.${fault} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "reliability;fast")

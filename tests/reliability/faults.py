@@ -27,6 +27,9 @@ restartDuringHold: a run that holds for equilibrium after endTime, restarted wit
     time directory written during the hold, reports the actuation as done (no negative step count or
     percentage: it printed "-366 FEM steps" and "-35.0%"), holds on to the same end and ends with
     the same bytes as the run never stopped.
+restartWithObject: a sphere pressed into the finger's side (constant/objectProperties), the run
+    stopped at its first time directory and continued with -latestTime: the same bytes in every file
+    of the last time directory (object.state included) as the run never stopped.
 existingResults: a second run from the start time over a case that has later time directories
     exits 1 naming them and the options and changes nothing; -latestTime continues from the
     latest one; -overwrite removes them (also those the new run does not write again) and runs.
@@ -242,6 +245,43 @@ def restart_during_hold(apps: dict, work: Path) -> None:
     check_same_last_directory(cases["uninterrupted"], case)
 
 
+OBJECT = """FoamFile { format ascii; class dictionary; object objectProperties; }
+shape       sphere;
+sphere      { radius 0.03; }
+density     1200;
+centre      (-0.0297 0.02 -0.024);  // 0.2 mm off the finger's outer face x = 0, then pressed 0.8 mm into it,
+motion      prescribed;             // over several of its 8 mm cells
+prescribed  { velocity (0.5 0 0); }
+contact     { stiffness 1e8; friction 0.5; dampingRatio 0.5; maxPenetration 0.004; }
+"""
+
+
+def restart_with_object(apps: dict, work: Path) -> None:
+    # A sphere pressed into the finger's side from 0.4 ms on: the restart must carry its pose and the
+    # contact's tangential springs (object.state) for the run to continue bit for bit.
+    def add_object(case: Path) -> None:
+        (case / "constant" / "objectProperties").write_text(OBJECT)
+    cases = twin_cases(apps, work / "restartWithObject", "0.002", "0.001", add_object)
+    straight = run_solver(apps, "-case", str(cases["uninterrupted"]))
+    print(straight.stdout[-1500:], straight.stderr)
+    check(straight.returncode == 0, f"uninterrupted run: exit status 0 (got {straight.returncode})")
+    history = (cases["uninterrupted"] / "postProcessing" / "demFemSolver" / "0" / "objectForce.dat").read_text().split("\n")
+    columns = [c.split("[")[0] for c in next(line for line in history if line.startswith("# columns")).split()[2:]]
+    rows = [[float(v) for v in line.split()] for line in history if line and not line.startswith("#")]
+    touching = [row[columns.index("sticking")] for row in rows if abs(row[0] - 0.001) < 1e-12]
+    check(touching and touching[0] > 0, f"at the restart time 0.001 s the sphere touches the membrane, its springs loaded ({touching} nodes sticking)")
+    check((cases["uninterrupted"] / "0.001" / "object.state").exists(), "each time directory holds object.state")
+    case = cases["restarted"]
+    rel.set_value(rel.CONTROL, "endTime", "0.001")(case)
+    first = run_solver(apps, "-case", str(case))
+    check(first.returncode == 0, f"first half: exit status 0 (got {first.returncode})")
+    rel.set_value(rel.CONTROL, "endTime", "0.002")(case)
+    second = run_solver(apps, "-case", str(case), "-latestTime")
+    print(second.stdout[-1500:], second.stderr)
+    check(second.returncode == 0, f"-latestTime: exit status 0 (got {second.returncode})")
+    check_same_last_directory(cases["uninterrupted"], case)
+
+
 def second_solver_refused(apps: dict, work: Path) -> None:
     case = work / "secondSolverRefused"
     make_case(apps, case, "1", "0.5")
@@ -431,7 +471,8 @@ def main(argv: list[str]) -> int:
     work.mkdir(parents=True, exist_ok=True)
     {"sigtermRestart": sigterm_restart, "sigkillRestart": sigkill_restart, "secondSolverRefused": second_solver_refused,
      "fullDisk": full_disk, "existingResults": existing_results,
-     "restartMatchesUninterrupted": restart_matches_uninterrupted, "restartDuringHold": restart_during_hold}[argv[0]](apps, work)
+     "restartMatchesUninterrupted": restart_matches_uninterrupted, "restartDuringHold": restart_during_hold,
+     "restartWithObject": restart_with_object}[argv[0]](apps, work)
     print("OK")
     return 0
 

@@ -8,6 +8,7 @@
 #include "core/Provenance.hpp"
 #include "coupling/DemStateFile.hpp"
 #include "coupling/FemStateFile.hpp"
+#include "coupling/ObjectStateFile.hpp"
 #include "io/StateFiles.hpp"
 
 namespace softgrain::solvers {
@@ -33,6 +34,7 @@ void restoreRestart(coupling::CoupledSolver& solver, const std::filesystem::path
 {
     solver.fem().restoreState(coupling::readFemState(dir / "fem.state"));
     solver.dem().restoreState(coupling::readDemState(dir / "dem.state"));
+    if (solver.object()) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
     const auto state = core::Dictionary::readFile(dir / "solverState");
     solver.restoreTimeSteps(state.getPositive("demTimeStep"), state.getPositive("femTimeStep"));
     std::printf("Restarted from %s: membrane (fem.state), particles and their contact springs (dem.state), cycle %lld\n", name.c_str(),
@@ -50,8 +52,11 @@ std::unique_ptr<coupling::CoupledSolver> startSolver(const core::Case& theCase, 
     std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
     std::vector<std::filesystem::path> inputs{theCase.system("controlDict"), theCase.constant("materialProperties"), theCase.constant("contactProperties"),
                                               theCase.constant("actuationProperties"), theCase.constant("membrane.msh"), particleFile};
-    if (start.value > 0)
+    if (settings.object) inputs.push_back(theCase.constant("objectProperties"));
+    if (start.value > 0) {
         for (const char* f : {"fem.state", "dem.state", "solverState"}) inputs.push_back(theCase.time(start.name) / f);
+        if (settings.object) inputs.push_back(theCase.time(start.name) / "object.state");
+    }
     core::recordProvenance(theCase.root(), "demFemSolver", inputs);
 
     // A time step the case fixed is an input: its refusal names controlDict's entry (and only its

@@ -5,6 +5,7 @@
 #include "core/Dictionary.hpp"
 #include "coupling/DemStateFile.hpp"
 #include "coupling/FemStateFile.hpp"
+#include "coupling/ObjectStateFile.hpp"
 #include "io/StateFiles.hpp"
 
 namespace softgrain::solvers {
@@ -29,6 +30,7 @@ void writeTimeDirectory(const core::Case& theCase, const coupling::CoupledSolver
         io::writeMembrane(dir / "membrane", membrane);
         coupling::writeFemState(dir / "fem.state", fem.saveState());
         coupling::writeDemState(dir / "dem.state", solver.dem().saveState());
+        if (solver.object()) coupling::writeObjectState(dir / "object.state", solver.objectState());
 
         core::Dictionary state;
         char value[128];

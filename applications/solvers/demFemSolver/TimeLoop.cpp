@@ -15,7 +15,7 @@ constexpr std::int64_t kWindowCycles = 1000;
 } // namespace
 
 TimeLoop::TimeLoop(const core::Case& theCase, const coupling::CaseSettings& settings, coupling::CoupledSolver& solver, double startValue, bool hold,
-                   const std::atomic<int>& stopSignal, TipHistory& history)
+                   const std::atomic<int>& stopSignal, RunHistory& history)
     : case_(theCase), settings_(settings), solver_(solver), stopSignal_(stopSignal), history_(history), hold_(hold), endTime_(settings.control.endTime),
       // The run ends at endTime or, holding for equilibrium, once it is reached after endTime
       // (checked with the health checks), at the latest maxHoldTime later.
@@ -52,7 +52,7 @@ TimeLoop::Outcome TimeLoop::run()
             if (remaining <= step * (1 + 1e-9)) step = remaining;
             else if (remaining < 2 * step) step = 0.5 * remaining;
             solver_.advanceCycle(step);
-            if (solver_.cycles() % TipHistory::kCycles == 0) history_.record(solver_);
+            if (solver_.cycles() % RunHistory::kCycles == 0) history_.record(solver_);
             const auto now = std::chrono::steady_clock::now();
             const bool writeNow = solver_.time() >= nextWrite_ - 1e-9 * steps.fem;
             const bool progressNow = std::chrono::duration<double>(now - lastProgress_).count() >= settings_.control.progressInterval;

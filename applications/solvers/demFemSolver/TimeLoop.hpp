@@ -12,7 +12,7 @@
 #include "core/Case.hpp"
 #include "core/TimeLeft.hpp"
 #include "coupling/CaseSettings.hpp"
-#include "TipHistory.hpp"
+#include "RunHistory.hpp"
 #include "coupling/CoupledSolver.hpp"
 
 namespace softgrain::solvers {
@@ -30,10 +30,10 @@ public:
 
     // startValue: the start time directory's value (the write grid counts from it); hold: whether
     // the final load is held for equilibrium past endTime; stopSignal: set by a signal handler;
-    // history: the tip's record, kept every TipHistory::kCycles and written with every time
+    // history: the tip's record, kept every RunHistory::kCycles and written with every time
     // directory and at the end.
     TimeLoop(const core::Case& theCase, const coupling::CaseSettings& settings, coupling::CoupledSolver& solver, double startValue, bool hold,
-             const std::atomic<int>& stopSignal, TipHistory& history);
+             const std::atomic<int>& stopSignal, RunHistory& history);
 
     // Runs the loop; on `finished` the final state is written if the last write was earlier.
     Outcome run();
@@ -62,7 +62,7 @@ private:
     const coupling::CaseSettings& settings_;
     coupling::CoupledSolver& solver_;
     const std::atomic<int>& stopSignal_;
-    TipHistory& history_;
+    RunHistory& history_;
     const bool hold_;
     const double endTime_, lastTime_;
     const double startTime_;   // the solver's time at the start

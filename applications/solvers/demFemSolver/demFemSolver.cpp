@@ -4,7 +4,9 @@
 //     Reads constant/membrane.msh (gripperMesh), the particles of the start time directory
 //     (packParticles writes 0/), constant/{materialProperties, contactProperties,
 //     actuationProperties} and system/controlDict, and actuates the finger: shrinkage (membrane
-//     eigenstrain), expansion (growing particles), pneumatic or vacuum (chamber pressure). Writes
+//     eigenstrain), expansion (growing particles), pneumatic or vacuum (chamber pressure). With
+//     constant/objectProperties a rigid object meets the membrane (a gripper's grasp; its force
+//     history goes to postProcessing/demFemSolver/<startTime>/objectForce.dat). Writes
 //     a complete time directory every writeInterval; restarts from the latest one with
 //     `startFrom latestTime;` or -latestTime. A run from a start time that has later time
 //     directories after it would overwrite them: refused, unless -overwrite (which removes them
@@ -25,7 +27,7 @@
 #include "StartState.hpp"
 #include "TimeDirectories.hpp"
 #include "TimeLoop.hpp"
-#include "TipHistory.hpp"
+#include "RunHistory.hpp"
 #include "core/Application.hpp"
 #include "core/CaseLock.hpp"
 #include "core/RunStart.hpp"
@@ -74,7 +76,7 @@ int main(int argc, char* argv[])
         // 5. The time loop, recording the tip every few steps; a signal writes the state and stops.
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);
-        solvers::TipHistory history(theCase, mesh, run.start.name);
+        solvers::RunHistory history(theCase, mesh, run.start.name, solver->object() != nullptr, solver->partCount());
         history.record(*solver);
         solvers::TimeLoop loop(theCase, settings, *solver, run.start.value, solvers::holdsForEquilibrium(settings), stopSignal, history);
         switch (loop.run()) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include <Eigen/Core>
 #include <gmsh.h>
 #include <omp.h>
 
@@ -69,13 +70,11 @@ std::vector<int> surfacesIn(const mesh::Box& box, double tolerance)
     return tags;
 }
 
-} // namespace
-
-void writeGripperMesh(const mesh::GripperGeometry& g, const std::filesystem::path& mshFile)
+// Steps 1-3 of one finger, its cross-section's points placed as the gripper's finger `finger`
+// (the finger's own frame for a single finger): the axis stays z, so the extrusions along z
+// build every finger alike.
+void buildFinger(const mesh::GripperGeometry& g, int finger)
 {
-    const GmshSession session;
-    gmsh::model::add("gripper");
-
     const auto xs = g.xBreaks(), ys = g.yBreaks(), zs = g.zBreaks();
     const auto nx = g.cells(xs), ny = g.cells(ys), nz = g.cells(zs);
     const std::size_t px = xs.size(), py = ys.size();
@@ -83,7 +82,10 @@ void writeGripperMesh(const mesh::GripperGeometry& g, const std::filesystem::pat
     // 1. Points and lines of the cross-section at the free end, z = -L.
     Grid points(px, std::vector<int>(py));
     for (std::size_t i = 0; i < px; ++i)
-        for (std::size_t j = 0; j < py; ++j) points[i][j] = gmsh::model::geo::addPoint(xs[i], ys[j], zs[0]);
+        for (std::size_t j = 0; j < py; ++j) {
+            const Eigen::Vector3d p = g.place(finger, {xs[i], ys[j], zs[0]});
+            points[i][j] = gmsh::model::geo::addPoint(p.x(), p.y(), p.z());
+        }
     Grid alongX(px - 1, std::vector<int>(py)), alongY(px, std::vector<int>(py - 1));
     for (std::size_t i = 0; i + 1 < px; ++i)
         for (std::size_t j = 0; j < py; ++j) {
@@ -116,9 +118,43 @@ void writeGripperMesh(const mesh::GripperGeometry& g, const std::filesystem::pat
     gmsh::vectorpair cavityVolumes;
     for (std::size_t i : cavityColumns) cavityVolumes.push_back({3, middleVolumes[i][1]});
     gmsh::model::geo::remove(cavityVolumes, false);
+}
+
+// The surfaces of finger `finger` that lie in `box` of the finger's own frame, found by their
+// corner points brought back into that frame (a turned finger's boxes are not the world's).
+std::vector<int> fingerSurfacesIn(const mesh::GripperGeometry& g, int finger, const mesh::Box& box, double tolerance)
+{
+    const auto within = [tolerance](const Eigen::Vector3d& p, const mesh::Box& b) {
+        return p.x() >= b.x0 - tolerance && p.x() <= b.x1 + tolerance && p.y() >= b.y0 - tolerance && p.y() <= b.y1 + tolerance
+               && p.z() >= b.z0 - tolerance && p.z() <= b.z1 + tolerance;
+    };
+    gmsh::vectorpair surfaces;
+    gmsh::model::getEntities(surfaces, 2);
+    std::vector<int> tags;
+    for (const auto& surface : surfaces) {
+        gmsh::vectorpair corners;
+        gmsh::model::getBoundary({surface}, corners, false, false, true);
+        bool inside = !corners.empty();
+        for (const auto& [dim, point] : corners) {
+            std::vector<double> xyz, none;
+            gmsh::model::getValue(0, point, none, xyz);
+            inside = inside && within(g.local(finger, {xyz[0], xyz[1], xyz[2]}), box);
+        }
+        if (inside) tags.push_back(surface.second);
+    }
+    return tags;
+}
+
+} // namespace
+
+void writeGripperMesh(const mesh::GripperGeometry& g, const std::filesystem::path& mshFile)
+{
+    const GmshSession session;
+    gmsh::model::add("gripper");
+    for (int finger = 0; finger < g.fingers; ++finger) buildFinger(g, finger);
     gmsh::model::geo::synchronize();
 
-    // 4. Physical groups, found by position.
+    // 4. Physical groups, found by position; a gripper's groups hold every finger's surfaces.
     const double tol = 1e-6 * std::max({g.width(), g.b, g.L});
     gmsh::vectorpair volumes;
     gmsh::model::getEntities(volumes, 3);
@@ -127,18 +163,25 @@ void writeGripperMesh(const mesh::GripperGeometry& g, const std::filesystem::pat
     gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, volumeTags), "membrane");
 
     const double W = g.width();
+    const auto surfaces = [&](const mesh::Box& box) {
+        if (g.fingers == 1) return surfacesIn(box, tol);
+        std::vector<int> tags;
+        for (int finger = 0; finger < g.fingers; ++finger)
+            for (int tag : fingerSurfacesIn(g, finger, box, tol)) tags.push_back(tag);
+        return tags;
+    };
     const auto addSurfaceGroup = [](const std::vector<int>& tags, const std::string& name) {
         if (tags.empty()) throw std::logic_error("gripperMesh found no surface for group " + name);
         gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, tags), name);
     };
-    addSurfaceGroup(surfacesIn({0, W, 0, g.b, 0, 0}, tol), "fixed");
-    addSurfaceGroup(surfacesIn({0, W, 0, g.b, -g.L, -g.L}, tol), "tip");
+    addSurfaceGroup(surfaces({0, W, 0, g.b, 0, 0}), "fixed");
+    addSurfaceGroup(surfaces({0, W, 0, g.b, -g.L, -g.L}), "tip");
     const auto cavities = g.cavities();
-    for (std::size_t k = 0; k < cavities.size(); ++k) addSurfaceGroup(surfacesIn(cavities[k], tol), "chamber" + std::to_string(k + 1));
+    for (std::size_t k = 0; k < cavities.size(); ++k) addSurfaceGroup(surfaces(cavities[k]), "chamber" + std::to_string(k + 1));
     std::vector<int> outer;
     for (const mesh::Box& side : {mesh::Box{0, 0, 0, g.b, -g.L, 0}, mesh::Box{W, W, 0, g.b, -g.L, 0},
                                   mesh::Box{0, W, 0, 0, -g.L, 0}, mesh::Box{0, W, g.b, g.b, -g.L, 0}})
-        for (int tag : surfacesIn(side, tol)) outer.push_back(tag);
+        for (int tag : surfaces(side)) outer.push_back(tag);
     addSurfaceGroup(outer, "outer");
 
     // 5. Mesh, merge the nodes the separate extrusions duplicated, write .msh 4.1 atomically.

@@ -2,7 +2,8 @@
 //
 // Description
 //     Reads system/gripperMeshDict (geometry a1, a2, t0, t1, t2, b, L; variant; elementSize,
-//     wallCells, refinement), builds an all-hexahedral conforming mesh with the gmsh C++ API and
+//     wallCells, refinement; optionally gripper { fingers 2..4; palmRadius; } for a gripper of
+//     several such fingers about the z axis, each with its chamber 1 facing the axis), builds an all-hexahedral conforming mesh with the gmsh C++ API and
 //     writes constant/membrane.msh (gmsh 4.1) and VTK/mesh.vtu, VTK/meshSurfaces.vtu. It then reads
 //     the mesh back as the solver will and checks it: element quality, the membrane and cavity
 //     volumes against their exact values, and that each cavity surface is closed.
@@ -43,8 +44,11 @@ int main(int argc, char* argv[])
         core::recordProvenance(theCase.root(), "gripperMesh", {theCase.system("gripperMeshDict")});
         std::printf("Geometry (%s): a1 = %g, a2 = %g, t0 = %g, t1 = %g, t2 = %g, b = %g, L = %g m\n", toString(geometry.variant).c_str(),
                     geometry.a1, geometry.a2, geometry.t0, geometry.t1, geometry.t2, geometry.b, geometry.L);
-        std::printf("Resolution: elementSize = %g m, wallCells = %d, refinement = %d\n\n", geometry.elementSize, geometry.wallCells,
+        std::printf("Resolution: elementSize = %g m, wallCells = %d, refinement = %d\n", geometry.elementSize, geometry.wallCells,
                     geometry.refinement);
+        if (geometry.fingers > 1)
+            std::printf("Gripper: %d fingers about the z axis, inner faces (chamber 1's side) %g m from it\n", geometry.fingers, geometry.palmRadius);
+        std::printf("\n");
 
         // 2. Mesh with gmsh and write constant/membrane.msh.
         const auto mshFile = theCase.constant("membrane.msh");
@@ -64,14 +68,14 @@ int main(int argc, char* argv[])
             worst = std::min(worst, jacobians.back());
         }
         std::printf("Nodes: %zu, hexahedra: %zu, smallest scaled Jacobian: %.6f\n", m.nodes.size(), m.hexes.size(), worst);
-        const double volume = mesh::meshVolume(m), exact = geometry.solidVolume();
+        const double volume = mesh::meshVolume(m), exact = geometry.fingers * geometry.solidVolume();
         std::printf("Membrane volume: %.9e m^3 (exact %.9e, relative error %.1e)\n", volume, exact, std::abs(volume - exact) / exact);
         bool ok = worst > 0.0;
         const auto cavities = geometry.cavities();
         for (std::size_t k = 0; k < cavities.size(); ++k) {
             const auto& faces = m.faceGroups.at("chamber" + std::to_string(k + 1)).faces;
             // The faces point out of the material, into the cavity: its volume is minus the flux.
-            const double v = -mesh::enclosedVolume(m.nodes, faces), e = cavities[k].volume();
+            const double v = -mesh::enclosedVolume(m.nodes, faces), e = geometry.fingers * cavities[k].volume();
             const auto closure = mesh::checkClosure(faces);
             std::printf("Cavity chamber%zu: volume %.9e m^3 (exact %.9e, relative error %.1e), %zu faces, %s\n", k + 1, v, e,
                         std::abs(v - e) / e, faces.size(), closure.closedAndConsistent() ? "closed, consistent normals" : "NOT CLOSED");

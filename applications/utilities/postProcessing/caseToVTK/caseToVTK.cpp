@@ -14,7 +14,10 @@
 //                             (for glyphs), velocity, angularVelocity, mass, chamber, material,
 //                             contactCount (touching particles and membrane contacts) and, when
 //                             the solver's <time>/dem.state is there, force
-//     and one series per piece: VTK/membrane.pvd, VTK/endBoard.pvd, VTK/particles.pvd, listing
+//       object_<time>.vtp     the grasped object's surface at its pose (constant/objectProperties;
+//                             the pose of <time>/object.state, the initial one at time 0)
+//     and one series per piece: VTK/membrane.pvd, VTK/endBoard.pvd, VTK/particles.pvd,
+//     VTK/object.pvd, listing
 //     the selected times. VTK/ is derived output: files of the same name are replaced (each
 //     atomically), like OpenFOAM's foamToVTK; nothing under postProcessing/ is touched.
 //
@@ -30,6 +33,7 @@
 
 #include "coupling/CaseSettings.hpp"
 #include "coupling/DemStateFile.hpp"
+#include "coupling/ObjectStateFile.hpp"
 #include "fem/Eigenstrain.hpp"
 
 #include "core/Application.hpp"
@@ -64,6 +68,23 @@ template <class T>
 io::DataArray scalarField(const std::string& name, const std::vector<T>& values)
 {
     return {name, 1, std::vector<double>(values.begin(), values.end())};
+}
+
+// The object's surface at a pose.
+io::ObjectSurface objectSurface(const fem::ObjectGeometry& g, const fem::RigidBodyState& pose)
+{
+    io::ObjectSurface s;
+    s.shape = g.shape == fem::ObjectShape::sphere     ? io::ObjectSurface::Shape::sphere
+              : g.shape == fem::ObjectShape::cylinder ? io::ObjectSurface::Shape::cylinder
+                                                      : io::ObjectSurface::Shape::box;
+    s.radius = g.radius;
+    s.length = g.length;
+    for (int i = 0; i < 3; ++i) {
+        s.size[i] = g.size[i];
+        s.centre[i] = pose.centre[i];
+        for (int j = 0; j < 3; ++j) s.rotation[3 * i + j] = pose.rotation(i, j);
+    }
+    return s;
 }
 
 } // namespace
@@ -129,7 +150,7 @@ int main(int argc, char* argv[])
         const auto& tipFaces = mesh.faceGroups.at("tip").faces;
         const auto settings = solverSettings(theCase);
 
-        std::vector<io::SeriesEntry> membraneSeries, endBoardSeries, particleSeries;
+        std::vector<io::SeriesEntry> membraneSeries, endBoardSeries, particleSeries, objectSeries;
         for (const auto& t : times) {
             const auto dir = theCase.time(t.name);
             std::printf("Time = %s:", t.name.c_str());
@@ -177,6 +198,15 @@ int main(int argc, char* argv[])
                 particleSeries.push_back({t.value, particleFile});
                 std::printf(" %s (%zu particles)", particleFile.c_str(), p.size());
             }
+            if (settings && settings->object && (t.value == 0 || std::filesystem::exists(dir / "object.state"))) {
+                const auto& object = settings->object->object;
+                const fem::RigidBodyState pose = t.value == 0 && !std::filesystem::exists(dir / "object.state") ? object.state
+                                                                                                                 : coupling::readObjectState(dir / "object.state").body;
+                const std::string objectFile = "object_" + t.name + ".vtp";
+                io::writeObjectVtp(vtk / objectFile, objectSurface(object.geometry, pose));
+                objectSeries.push_back({t.value, objectFile});
+                std::printf(" %s", objectFile.c_str());
+            }
             std::printf("\n");
         }
         if (membraneSeries.empty() && particleSeries.empty())
@@ -184,7 +214,7 @@ int main(int argc, char* argv[])
 
         std::printf("\n");
         for (const auto& [name, series] : {std::pair{"membrane.pvd", &membraneSeries}, std::pair{"endBoard.pvd", &endBoardSeries},
-                                           std::pair{"particles.pvd", &particleSeries}}) {
+                                           std::pair{"particles.pvd", &particleSeries}, std::pair{"object.pvd", &objectSeries}}) {
             if (series->empty()) continue;
             io::writePvd(vtk / name, *series);
             std::printf("Wrote VTK/%s (%zu times)\n", name, series->size());

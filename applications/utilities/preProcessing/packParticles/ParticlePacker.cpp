@@ -122,6 +122,10 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
 
     // 1. Random insertion at reduced size, chamber by chamber.
     dem::ParticleData particles;
+    // While packing, each requested cavity's particles carry its own number (its index + 1) as
+    // their chamber: a gripper has a chamber1 in every finger, each filled and settled to its
+    // own request.
+    const auto packingId = [](std::size_t c) { return static_cast<int>(c) + 1; };
     std::vector<double> shrink(request.chambers.size());
     for (std::size_t c = 0; c < request.chambers.size(); ++c) {
         const ChamberRequest& chamber = request.chambers[c];
@@ -148,7 +152,7 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
             if (inserted.overlapsAny(p, r) || cavity.distanceToWall(p) < r || !cavity.contains(p))
                 continue;
             inserted.add(p, r);
-            const std::size_t i = particles.addSphere(p, r, chamber.material, materials, chamber.chamberId);
+            const std::size_t i = particles.addSphere(p, r, chamber.material, materials, packingId(c));
             // The mass is that of the full-size particle; the growth keeps it constant.
             const double fullRadius = 0.5 * diameter;
             particles.mass[i] = materials[static_cast<std::size_t>(chamber.material)].density * 4.0 / 3.0 *
@@ -190,7 +194,7 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
         g.finalTemperature = 1.0;
         g.startTime = 0.0;
         g.endTime = request.settling.growthTime;
-        g.chamber = request.chambers[c].chamberId;
+        g.chamber = packingId(c);
         growths.emplace_back(g, sim.particles());
     }
 
@@ -227,21 +231,16 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
         summary.name = request.chambers[c].name;
         double volume = 0.0;
         for (std::size_t i = 0; i < p.size(); ++i)
-            if (p.chamber[i] == request.chambers[c].chamberId) {
+            if (p.chamber[i] == packingId(c)) {
                 ++summary.count;
                 volume += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
             }
         summary.solidFraction = volume / cavities[c].volume();
-        summary.storedEnergy = sim.contactElasticEnergy(request.chambers[c].chamberId);
+        summary.storedEnergy = sim.contactElasticEnergy(packingId(c));
         result.chambers.push_back(summary);
     }
     const auto& list = sim.neighbourList();
-    const auto chamberIndex = [&](int id) {
-        for (std::size_t c = 0; c < request.chambers.size(); ++c)
-            if (request.chambers[c].chamberId == id)
-                return c;
-        return std::size_t{0};
-    };
+    const auto chamberIndex = [](int id) { return static_cast<std::size_t>(id - 1); };
     for (std::size_t i = 0; i + 1 < list.rowStart().size(); ++i) {
         for (std::size_t k = list.rowStart()[i]; k < list.rowStart()[i + 1]; ++k) {
             const auto j = static_cast<std::size_t>(list.partner()[k]);
@@ -258,6 +257,8 @@ PackingResult packParticles(const PackingRequest& request, const std::vector<Cav
             }
     }
     result.particles = sim.particles();
+    // The chamber each particle belongs to, as the solver names it (a gripper's fingers share it).
+    for (int& id : result.particles.chamber) id = request.chambers[chamberIndex(id)].chamberId;
     return result;
 }
 

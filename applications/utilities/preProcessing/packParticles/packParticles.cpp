@@ -29,10 +29,12 @@
 #include "coupling/ParticleInputs.hpp"
 #include "io/StateFiles.hpp"
 #include "io/VtkWriters.hpp"
+#include "mesh/MeshParts.hpp"
 #include "mesh/MshReader.hpp"
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 using namespace softgrain;
 
@@ -62,24 +64,47 @@ int main(int argc, char* argv[])
         contactDict.checkAllRead();
         const auto dictFile = theCase.system("packParticlesDict");
         const auto dict = core::Dictionary::readFile(dictFile);
-        const packing::PackingRequest request = packing::readPackingRequest(dict, materials);
+        const packing::PackingRequest asked = packing::readPackingRequest(dict, materials);
         dict.checkAllRead();
 
         const auto mshFile = theCase.constant("membrane.msh");
         const mesh::HexMesh membrane = mesh::readMsh(mshFile);
         std::vector<std::string> groups;
-        for (const auto& c : request.chambers)
+        for (const auto& c : asked.chambers)
             groups.push_back(c.name);
         mesh::requireFaceGroups(membrane, mshFile, groups);
+        // A gripper's fingers (gripperMesh's gripper sub-dictionary) share each chamber's face
+        // group, a closed surface per finger: every finger's cavity is packed as a chamber of its
+        // own, to the same request, its seed moved on by the finger's number.
+        const std::vector<int> parts = mesh::nodeParts(membrane);
+        packing::PackingRequest request = asked;
+        request.chambers.clear();
+        std::vector<std::vector<mesh::Quad>> cavityFaces;
+        std::vector<std::size_t> fingerOf;
+        for (const auto& c : asked.chambers) {
+            std::map<int, std::vector<mesh::Quad>> byFinger;
+            for (const auto& q : membrane.faceGroups.at(c.name).faces) byFinger[parts[static_cast<std::size_t>(q[0])]].push_back(q);
+            std::size_t finger = 0;
+            for (auto& [part, faces] : byFinger) {
+                request.chambers.push_back(c);
+                request.chambers.back().seed += finger;
+                cavityFaces.push_back(std::move(faces));
+                fingerOf.push_back(++finger);
+            }
+        }
+        const bool gripper = request.chambers.size() > asked.chambers.size();
+        const auto label = [&](std::size_t c) {
+            return gripper ? request.chambers[c].name + " of finger " + std::to_string(fingerOf[c]) : request.chambers[c].name;
+        };
         core::recordProvenance(theCase.root(), "packParticles",
                                {theCase.constant("materialProperties"), theCase.constant("contactProperties"), dictFile, mshFile});
         std::vector<packing::CavitySurface> cavities;
-        for (const auto& c : request.chambers)
-            cavities.emplace_back(c.name, membrane.nodes, membrane.faceGroups.at(c.name).faces);
+        for (std::size_t c = 0; c < request.chambers.size(); ++c)
+            cavities.emplace_back(request.chambers[c].name, membrane.nodes, cavityFaces[c]);
         const auto counts = packing::plannedCounts(request, cavities, dict.where());
         for (std::size_t c = 0; c < cavities.size(); ++c)
             std::printf("%s: cavity volume %.4e m^3, %zu particles of diameter %g to %g m (%s %s)\n",
-                        cavities[c].name().c_str(), cavities[c].volume(), counts[c],
+                        label(c).c_str(), cavities[c].volume(), counts[c],
                         request.chambers[c].diameter.smallest, request.chambers[c].diameter.largest,
                         materials[static_cast<std::size_t>(request.chambers[c].material)].name.c_str(),
                         fillDescription(request.chambers[c]).c_str());
@@ -93,17 +118,19 @@ int main(int argc, char* argv[])
             std::printf("Not settled after maxTime %.4f s: mean kinetic energy %.3e J per particle is above the "
                         "threshold %.3e J\n",
                         result.settlingTime, result.meanKineticEnergy, request.settling.kineticEnergyPerParticle);
-        for (const auto& c : result.chambers)
+        for (std::size_t k = 0; k < result.chambers.size(); ++k) {
+            const auto& c = result.chambers[k];
             std::printf("%s: %zu particles, solid fraction %.4f, largest overlap %.3e of a radius (walls %.3e), "
                         "stored contact energy %.3e J\n",
-                        c.name.c_str(), c.count, c.solidFraction, c.largestOverlapRatio, c.largestWallOverlapRatio,
+                        label(k).c_str(), c.count, c.solidFraction, c.largestOverlapRatio, c.largestWallOverlapRatio,
                         c.storedEnergy);
+        }
         // How far each chamber can shrink before its bed jams: to random close packing, at the
         // volume ratio J = V0 / V = 0.64 / phi. A membrane shrinking freely by eps reaches
         // J = 1 / (1 + eps)^3 (2.92 at eps = -0.3): a bed that jams beyond it never stops its chamber.
-        for (const auto& c : result.chambers)
-            std::printf("%s: solid fraction %.4f, the bed jams at J = %.3f (random close packing %.2f)\n", c.name.c_str(),
-                        c.solidFraction, packing::jammingVolumeRatio(c.solidFraction), packing::randomClosePacking);
+        for (std::size_t k = 0; k < result.chambers.size(); ++k)
+            std::printf("%s: solid fraction %.4f, the bed jams at J = %.3f (random close packing %.2f)\n", label(k).c_str(),
+                        result.chambers[k].solidFraction, packing::jammingVolumeRatio(result.chambers[k].solidFraction), packing::randomClosePacking);
 
         // 3. A bed still compressed after settling was asked for more than its cavity holds at
         //    rest: refuse it rather than hand the solver a spring that fires at its first step.

@@ -48,7 +48,8 @@ HoldingResult analysePull(const ParsedTable& h, const std::filesystem::path& fil
         if (h.rows[i][time] <= test.pullStart) atPull = i;
     }
     const auto centre = [&](std::size_t i) { return vectorAt(h.rows[i], cx, cy, cz); };
-    r.driftBeforePull = (centre(atPull) - centre(atRelease)).norm();
+    r.driftBeforePull = (centre(atPull) - centre(atRelease)).dot(e);
+    r.moveBeforePull = (centre(atPull) - centre(atRelease)).norm();
     r.heldBeforePull = r.driftBeforePull <= test.heldTolerance;
     r.gripAtPull = grips(h.rows[atPull]);
     r.contactAreaAtPull = h.rows[atPull][area];

@@ -7,8 +7,9 @@
 // c_pull its centre when the pull starts. The holding force is the peak of R from the pull's
 // start on (the Coulomb limit of the grip once the object slips: R stays at or falls from it);
 // the displacement at slip is u at that peak. Before the pull, a free object has been released
-// under its weight: it is held when it moved less than `heldTolerance` between its release and
-// the pull.
+// under its weight: it is held when it moved less than `heldTolerance` along the pull (down, out
+// of the grip) between its release and the pull; moving against it (the fingers squeezing it up
+// into the grip) is held too.
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,7 +22,7 @@ struct PullTest {
     Eigen::Vector3d direction = -Eigen::Vector3d::UnitZ();   // of the pull, unit
     double releaseTime = 0;      // s: the object free (or moving) from here
     double pullStart = 0;        // s
-    double heldTolerance = 0;    // m: the largest drift before the pull of an object held
+    double heldTolerance = 0;    // m: the largest drift along the pull, before it, of an object held
 };
 
 struct FingerGrip {
@@ -34,7 +35,8 @@ struct HoldingResult {
     double holdingForce = 0;        // N: the peak resisting force from the pull's start on
     double peakTime = 0;            // s
     double slipDisplacement = 0;    // m: the pull displacement at the peak
-    double driftBeforePull = 0;     // m: how far the object moved from its release to the pull
+    double driftBeforePull = 0;     // m: how far the object moved along the pull from its release to the pull's start
+    double moveBeforePull = 0;      // m: how far it moved in all
     bool heldBeforePull = false;
     double lastDisplacement = 0;    // m: at the end of the record
     // At the pull's start (the grip the actuation made) and at the peak, finger by finger.

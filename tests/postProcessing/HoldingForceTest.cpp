@@ -57,9 +57,14 @@ TEST(HoldingForce, ThePeakOfTheResistingForceAndWhereTheObjectSlips)
     EXPECT_NEAR(r.gripAtPull[1].normalForce, 2.4, 1e-15);
     EXPECT_NEAR(r.contactAreaAtPull, 2e-4, 1e-18);
     EXPECT_EQ(r.curve.size(), 21u);   // from the pull's start on
-    // Moving more than the tolerance before the pull: not held.
+    // Moving more than the tolerance along the pull before it: not held; against it: held.
     test.heldTolerance = 5e-7;
     EXPECT_FALSE(analysePull(pullRecord(), "objectForce.dat", test).heldBeforePull);
+    test.direction = {0, 0, 1};
+    const HoldingResult against = analysePull(pullRecord(), "objectForce.dat", test);
+    EXPECT_TRUE(against.heldBeforePull);
+    EXPECT_NEAR(against.driftBeforePull, -1e-6, 1e-15);
+    EXPECT_NEAR(against.moveBeforePull, 1e-6, 1e-15);
 }
 
 TEST(HoldingForce, ARecordEndingBeforeThePullIsAnErrorNamingTheFile)

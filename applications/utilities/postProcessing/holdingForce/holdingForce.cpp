@@ -9,9 +9,11 @@
 //     "holdingForce"):
 //       holdingForce      the peak of the fingers' resisting force R = -F . e from the pull on, N
 //       slipDisplacement  the pull displacement u = (c - c_pull) . e at that peak, m
-//       driftBeforePull   how far a free object moved between its release and the pull, m, and
-//                         whether it was held (less than 1 % of its size; "undecided" when a
-//                         free fall over that time would move it less than 4 times as much)
+//       driftBeforePull   how far a free object moved along the pull between its release and
+//                         the pull's start, m (moving against the pull, squeezed up into the
+//                         grip, is negative), and whether it was held (less than 1 % of its size
+//                         along the pull; "undecided" when a free fall over that time would move
+//                         it less than 4 times as much)
 //       the contact area and normal force at the pull's start, and each finger's share of the
 //       grip and of the peak.
 //     Writes postProcessing/holdingForce/<startTime>/holdingForce.dat (the pull's force against
@@ -116,8 +118,9 @@ int main(int argc, char* argv[])
         // Held means something only if an unheld object would have moved visibly in that time.
         const double freeFall = 0.5 * object.gravity.norm() * (test.pullStart - test.releaseTime) * (test.pullStart - test.releaseTime);
         const bool decided = object.motion == fem::ObjectMotion::free && freeFall >= 4 * test.heldTolerance;
-        std::printf("\nholdingForce = %.9g N\nslipDisplacement = %.9g m\npeakTime = %.9g s\ndriftBeforePull = %.9g m\nheldBeforePull = %s\n", r.holdingForce,
-                    r.slipDisplacement, r.peakTime, r.driftBeforePull, !decided ? "undecided" : r.heldBeforePull ? "yes" : "no");
+        std::printf("\nholdingForce = %.9g N\nslipDisplacement = %.9g m\npeakTime = %.9g s\ndriftBeforePull = %.9g m\nmoveBeforePull = %.9g m\nheldBeforePull = %s\n",
+                    r.holdingForce, r.slipDisplacement, r.peakTime, r.driftBeforePull, r.moveBeforePull,
+                    !decided ? "undecided" : r.heldBeforePull ? "yes" : "no");
         if (!decided)
             std::printf("(held: undecided: from the release to the pull a free fall moves the object %.3g m, less than 4 times the %.3g m tolerance)\n",
                         freeFall, test.heldTolerance);

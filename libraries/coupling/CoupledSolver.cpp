@@ -345,6 +345,7 @@ void CoupledSolver::advanceCycle(double femStep)
     // 5. One FEM step; the object takes the opposite forces for the same averaged step, so that
     //    the momentum the membrane gains is the one the object loses.
     const double startTime = time();
+    objectLoadTime_ = startTime;
     const double dtAverage = cycles() == 0 ? 0.5 * femStep : 0.5 * (fem_->previousStep() + femStep);
     fem_->step(femStep);
     if (object_) object_->advance(objectLoad_.force + object_->appliedLoad(startTime), objectLoad_.torque, dtAverage, femStep, startTime);

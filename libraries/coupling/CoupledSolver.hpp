@@ -7,6 +7,7 @@
 //   4. the object's contact forces on the membrane's boundary nodes join them (fem::ObjectContact);
 //   5. one FEM step of N times the DEM step, and the object's step under the opposite forces.
 // Between cycles the actuation (eigenstrain, particle growth, pressure) follows its ramp in time.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -146,9 +147,11 @@ public:
     std::span<const int> nodeParts() const { return nodeParts_; }
     std::size_t partCount() const { return partCount_; }
     // The grasped object (constant/objectProperties), if any, and the contact load of the last
-    // cycle (on the object, from the membrane, by finger).
+    // cycle (on the object, from the membrane, by finger), evaluated at the cycle's start time
+    // objectLoadTime() (NaN before the first cycle of this solver) and the centre it had then.
     const fem::RigidObject* object() const { return object_ ? &*object_ : nullptr; }
     const fem::ObjectLoad& objectLoad() const { return objectLoad_; }
+    double objectLoadTime() const { return objectLoadTime_; }
     // Restart: the object's pose, velocities and contact springs (<time>/object.state).
     ObjectState objectState() const;
     void restoreObject(const ObjectState& state);
@@ -178,6 +181,7 @@ private:
     std::optional<fem::RigidObject> object_;
     std::unique_ptr<fem::ObjectContact> objectContact_;
     fem::ObjectLoad objectLoad_;
+    double objectLoadTime_ = std::numeric_limits<double>::quiet_NaN();
     // The stable step of the object's contact (its stiffest node against the object, at the
     // membrane's safety factor); infinite without an object.
     double objectStepLimit() const;

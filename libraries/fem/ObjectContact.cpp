@@ -54,6 +54,7 @@ ObjectLoad ObjectContact::apply(const RigidObject& object, const NodalVectors& x
 {
     ObjectLoad load;
     load.parts.resize(partCount_);
+    load.centre = object.state.centre;
     const double reach = object.geometry.boundingRadius();
     for (std::size_t k = 0; k < node_.size(); ++k) {
         const auto n = static_cast<std::size_t>(node_[k]);

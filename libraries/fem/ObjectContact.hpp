@@ -56,6 +56,7 @@ struct ObjectLoad {
     double area = 0;                                    // their tributary area, m^2
     double normalForce = 0;                             // sum of the nodes' normal forces, N
     double largestPenetration = 0;                      // m
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();   // the object's centre it was evaluated at
     std::vector<PartContact> parts;                     // by part (ObjectContact's nodePart)
 };
 

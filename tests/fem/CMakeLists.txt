@@ -8,5 +8,5 @@ set_target_properties(fem_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURR
 # machine idle OpenMP workers spinning between small parallel regions cost more than they give.
 gtest_discover_tests(fem_tests TEST_PREFIX "fem." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 240 ENVIRONMENT "OMP_NUM_THREADS=1")
-softgrain_test_labels(fem_tests physics SLOW_REGEX "^fem\\.(ObjectContact\\.ABlock|Locking|Bilayer\\.|Cantilever\\.(Large|Tied)|UniaxialStretch\\.|Methods/ScaledMass\\.KeepsTheFirstBendingPeriod|Formulations/StabilityLimit\\..*fBar)")
+softgrain_test_labels(fem_tests physics SLOW_REGEX "^fem\\.(ObjectContact\\.ABlock|ObjectHertz\\.|Locking|Bilayer\\.|Cantilever\\.(Large|Tied)|UniaxialStretch\\.|Methods/ScaledMass\\.KeepsTheFirstBendingPeriod|Formulations/StabilityLimit\\..*fBar)")
 

@@ -268,8 +268,10 @@ def restart_with_object(apps: dict, work: Path) -> None:
     history = (cases["uninterrupted"] / "postProcessing" / "demFemSolver" / "0" / "objectForce.dat").read_text().split("\n")
     columns = [c.split("[")[0] for c in next(line for line in history if line.startswith("# columns")).split()[2:]]
     rows = [[float(v) for v in line.split()] for line in history if line and not line.startswith("#")]
-    touching = [row[columns.index("sticking")] for row in rows if abs(row[0] - 0.001) < 1e-12]
-    check(touching and touching[0] > 0, f"at the restart time 0.001 s the sphere touches the membrane, its springs loaded ({touching} nodes sticking)")
+    # The record's last row before the restart time (its rows are at cycle starts).
+    before = [row for row in rows if row[0] <= 0.001 + 1e-12]
+    touching = before[-1][columns.index("sticking")] if before else 0
+    check(touching > 0, f"just before the restart time 0.001 s the sphere touches the membrane, its springs loaded ({touching:.0f} nodes sticking)")
     check((cases["uninterrupted"] / "0.001" / "object.state").exists(), "each time directory holds object.state")
     case = cases["restarted"]
     rel.set_value(rel.CONTROL, "endTime", "0.001")(case)

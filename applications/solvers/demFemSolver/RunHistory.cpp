@@ -47,13 +47,16 @@ void RunHistory::record(const coupling::CoupledSolver& solver)
     const auto tip = measurement_.measure(positions);
     const std::array<double, 7> row{solver.time(), tip.displacement.x(), tip.displacement.y(), tip.displacement.z(), tip.phiMax, tip.phiTip, tip.phiBoard};
     table_.addRow(row);
-    if (!objectTable_) return;
+    // The object's row at the time its load was evaluated (the last cycle's start), with the centre
+    // it had then; none before this solver's first cycle (a restart has no load yet at its start).
+    if (!objectTable_ || !(solver.objectLoadTime() > lastObjectTime_)) return;
+    lastObjectTime_ = solver.objectLoadTime();
     const auto& object = *solver.object();
     const auto& load = solver.objectLoad();
-    std::vector<double> objectRow{solver.time(),
-                                  object.state.centre.x(),
-                                  object.state.centre.y(),
-                                  object.state.centre.z(),
+    std::vector<double> objectRow{solver.objectLoadTime(),
+                                  load.centre.x(),
+                                  load.centre.y(),
+                                  load.centre.z(),
                                   load.force.x(),
                                   load.force.y(),
                                   load.force.z(),
@@ -62,7 +65,7 @@ void RunHistory::record(const coupling::CoupledSolver& solver)
                                   load.area,
                                   load.normalForce,
                                   load.largestPenetration};
-    const Eigen::Vector3d applied = object.appliedLoad(solver.time());
+    const Eigen::Vector3d applied = object.appliedLoad(solver.objectLoadTime());
     objectRow.insert(objectRow.end(), {applied.x(), applied.y(), applied.z()});
     for (const auto& finger : load.parts)
         objectRow.insert(objectRow.end(), {finger.force.x(), finger.force.y(), finger.force.z(), finger.area, finger.normalForce});

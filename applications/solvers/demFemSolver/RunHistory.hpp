@@ -34,7 +34,7 @@ private:
     postProcessing::ResultTable table_;
     std::optional<postProcessing::ResultTable> objectTable_;
     std::filesystem::path file_, objectFile_;
-    double lastTime_ = -1;
+    double lastTime_ = -1, lastObjectTime_ = -1;
 };
 
 } // namespace softgrain::solvers

@@ -77,17 +77,32 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     // tips would tie them together.
     if (!settings_.boundary.endBoardGroup.empty())
         for (const auto& tipNodes : mesh::splitByPart(mesh_.nodesOf(settings_.boundary.endBoardGroup), nodeParts_)) {
-            // The board's box in the finger's own frame: its axes from the tip face's plane (a
-            // gripper turns its fingers about its axis).
+            // The board's box in the finger's own frame. A gripper turns its fingers about the z
+            // axis, each finger's own x radial through its tip's centre (mesh::GripperGeometry):
+            // the box is measured and its inertia built in that frame, then turned into the world.
+            Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+            if (partCount_ > 1) {
+                Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+                for (auto n : tipNodes) mean += mesh_.nodes[n];
+                const double angle = std::atan2(mean.y(), mean.x());
+                // Quarter turns exact (cos pi = -1, not sin pi = 1.2e-16): a finger along a world
+                // axis keeps the board it had before boards were turned.
+                const auto exact = [](double v) { return std::abs(v) < 1e-12 ? 0.0 : std::abs(std::abs(v) - 1) < 1e-12 ? std::copysign(1.0, v) : v; };
+                const double c = exact(std::cos(angle)), sn = exact(std::sin(angle));
+                turn << c, -sn, 0, sn, c, 0, 0, 0, 1;
+            }
             Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
             for (auto n : tipNodes) {
-                low = low.cwiseMin(mesh_.nodes[n]);
-                high = high.cwiseMax(mesh_.nodes[n]);
+                const Eigen::Vector3d own = turn.transpose() * mesh_.nodes[n];
+                low = low.cwiseMin(own);
+                high = high.cwiseMax(own);
             }
             const double t = settings_.endBoard.thickness;
             const Eigen::Vector3d size(high.x() - low.x(), high.y() - low.y(), t);
             const Eigen::Vector3d centre(0.5 * (low.x() + high.x()), 0.5 * (low.y() + high.y()), low.z() - 0.5 * t);
-            endBoards_.push_back(fem_->tieRigidBody(tipNodes, fem::RigidBodyProperties::box(settings_.endBoard.density, size, centre)));
+            fem::RigidBodyProperties board = fem::RigidBodyProperties::box(settings_.endBoard.density, size, turn * centre);
+            board.inertia = turn * board.inertia * turn.transpose();
+            endBoards_.push_back(fem_->tieRigidBody(tipNodes, board));
         }
     if (!endBoards_.empty()) endBoard_ = endBoards_.front();
     const Eigen::Vector3d g(settings_.control.gravity.x, settings_.control.gravity.y, settings_.control.gravity.z);

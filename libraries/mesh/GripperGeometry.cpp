@@ -104,7 +104,8 @@ GripperGeometry GripperGeometry::read(const core::Dictionary& dict)
         // Neighbouring fingers must not overlap at the palm: the half-depth b/2 of each at the
         // inner face, turned by 2 pi / fingers.
         const double halfAngle = std::numbers::pi / g.fingers;
-        if (g.fingers > 2 && g.palmRadius * std::tan(halfAngle) < 0.5 * g.b)
+        // (Fingers that just touch would share nodes once gmsh merges duplicates: refused too.)
+        if (g.fingers > 2 && g.palmRadius * std::tan(halfAngle) <= 0.5 * g.b * (1 + 1e-9))
             throw gripper.error("palmRadius", "the fingers overlap at the palm: with " + std::to_string(g.fingers) + " fingers of depth b = "
                                                   + std::to_string(g.b) + " m the palm radius must be at least " + std::to_string(0.5 * g.b / std::tan(halfAngle)) + " m");
     }

@@ -22,7 +22,8 @@ class RunHistory {
 public:
     static constexpr std::int64_t kCycles = 20;
 
-    // fingers: the membrane's parts (CoupledSolver::partCount), for the object's columns.
+    // fingers: the parts the object's contact books its load to (CoupledSolver::objectLoad), for
+    // the object's columns.
     RunHistory(const core::Case& theCase, const mesh::HexMesh& mesh, const std::string& startName, bool object, std::size_t fingers);
 
     // A row for the solver's state now (the loop calls it every kCycles cycles and at the end).

@@ -76,7 +76,7 @@ int main(int argc, char* argv[])
         // 5. The time loop, recording the tip every few steps; a signal writes the state and stops.
         std::signal(SIGINT, requestStop);
         std::signal(SIGTERM, requestStop);
-        solvers::RunHistory history(theCase, mesh, run.start.name, solver->object() != nullptr, solver->partCount());
+        solvers::RunHistory history(theCase, mesh, run.start.name, solver->object() != nullptr, solver->objectLoad().parts.size());
         history.record(*solver);
         solvers::TimeLoop loop(theCase, settings, *solver, run.start.value, solvers::holdsForEquilibrium(settings), stopSignal, history);
         switch (loop.run()) {

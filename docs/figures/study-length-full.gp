@@ -9,6 +9,7 @@ set y2tics
 set ytics nomirror
 set key below
 set grid
+set xrange [0:470]   # the 448 mm points clear of the border
 plot 'study-data/length-full.dat' using 1:5 with linespoints lw 2 pt 7 title 'phi_board, full resolution', \
      'study-data/length.dat' using 1:2 with linespoints lw 1 pt 5 dt 2 title 'phi_max, study resolution (earlier settings)', \
      'study-data/length-full.dat' using 1:10 with linespoints lw 1 pt 9 dt 3 title 'bender (Eqs. 1-5) from the run''s J1, J2', \

@@ -7,6 +7,8 @@ not repeat the camera's arithmetic):
   block's width is 2 r / 20 mm within 5 % (measured: 2 to 4 % narrow, the shaded rim's darkest
   pixel or two not counted as the chamber's colour);
 - the particle that moved between the two times moved on screen by the distance it moved;
+- the grasped object (a sphere of radius 4 mm, VTK/object.pvd) is drawn in green at its true
+  size, and where it is at each time (it moves 3 mm in x);
 - firstAndLast.png is the two side views side by side; animation.gif has one frame per time;
 - no display is needed (the program runs itself under xvfb-run), and every file is complete
   (no temporary left).
@@ -65,7 +67,18 @@ def write_case(case: Path) -> None:
         writer.SetFileName(str(vtk_dir / f"particles_{t}.vtp"))
         writer.SetInputData(particles)
         writer.Write()
-    for part, ext in (("membrane", "vtu"), ("particles", "vtp")):
+        # The object: a 4 mm sphere in front of the cut, clear of the particles on screen.
+        ball = vtk.vtkSphereSource()
+        ball.SetRadius(0.004)
+        ball.SetCenter(0.014 + (0.003 if t == "0.1" else 0.0), 0.0, -0.020)
+        ball.SetThetaResolution(48)
+        ball.SetPhiResolution(24)
+        ball.Update()
+        writer = vtk.vtkXMLPolyDataWriter()
+        writer.SetFileName(str(vtk_dir / f"object_{t}.vtp"))
+        writer.SetInputData(ball.GetOutput())
+        writer.Write()
+    for part, ext in (("membrane", "vtu"), ("particles", "vtp"), ("object", "vtp")):
         rows = "".join(f'    <DataSet timestep="{t}" part="0" file="{part}_{t}.{ext}"/>\n' for t in ("0", "0.1"))
         (vtk_dir / f"{part}.pvd").write_text(f'<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n{rows}  </Collection>\n</VTKFile>\n')
 
@@ -88,6 +101,11 @@ def blue(colour) -> bool:
     return b - r > 25 and b >= g
 
 
+def green(colour) -> bool:
+    r, g, b = colour[:3]
+    return g - r > 25 and g - b > 25
+
+
 def grey(colour) -> bool:
     r, g, b = colour[:3]
     return max(r, g, b) - min(r, g, b) < 12 and 60 < r < 245
@@ -107,12 +125,13 @@ def main(render_case: str, work: str) -> int:
         return 1
     out = case / "postProcessing" / "renderCase" / "0"
     side = [Image.open(out / f"side_{t}.png").convert("RGB") for t in ("0", "0.1")]
-    rows = 40   # the label's rows at the top left out (its anti-aliased edges are grey)
+    rows = 60   # the label's two lines at the top left out (its anti-aliased edges are grey)
     block = extent(side[0], grey, rows)
     disks = [extent(side[0], orange, rows), extent(side[0], blue, rows)]
     moved = extent(side[1], blue, rows)
-    if not block or None in disks or not moved:
-        print(f"FAILED: block {block}, chamber 1 disk {disks[0]}, chamber 2 disk {disks[1]} (t = 0), {moved} (t = 0.1)")
+    objects = [extent(image, green, rows) for image in side]
+    if not block or None in disks or not moved or None in objects:
+        print(f"FAILED: block {block}, chamber 1 disk {disks[0]}, chamber 2 disk {disks[1]} (t = 0), {moved} (t = 0.1), object {objects}")
         return 1
     block_width = block[1] - block[0] + 1
     pixels_per_metre = block_width / 0.020
@@ -122,6 +141,14 @@ def main(render_case: str, work: str) -> int:
         print(f"{name}: disk {width} px wide, {expected:.1f} px expected (block {block_width} px for 20 mm)")
         if abs(width - expected) > 0.05 * expected:
             failures.append(f"{name}'s disk is {width} px wide, its true size is {expected:.1f} px")
+    width = objects[0][1] - objects[0][0] + 1
+    print(f"object: disk {width} px wide, {0.008 * pixels_per_metre:.1f} px expected")
+    if abs(width - 0.008 * pixels_per_metre) > 0.05 * 0.008 * pixels_per_metre:
+        failures.append(f"the object's disk is {width} px wide, its true size is {0.008 * pixels_per_metre:.1f} px")
+    object_shift = ((objects[1][0] + objects[1][1]) - (objects[0][0] + objects[0][1])) / 2
+    print(f"object moved {object_shift:.1f} px on screen, {0.003 * pixels_per_metre:.1f} px expected")
+    if abs(object_shift - 0.003 * pixels_per_metre) > 2.0:
+        failures.append(f"the object moved {object_shift:.1f} px, not {0.003 * pixels_per_metre:.1f} px")
     shift = ((moved[0] + moved[1]) - (disks[1][0] + disks[1][1])) / 2
     print(f"chamber 2 particle moved {shift:.1f} px on screen, {0.006 * pixels_per_metre:.1f} px expected")
     if abs(shift - 0.006 * pixels_per_metre) > 2.0:

@@ -2,11 +2,12 @@
 """renderCase: pictures of the finger in 3D, headless, from a case's VTK files.
 
 Description
-    Reads VTK/membrane.pvd, VTK/particles.pvd and VTK/endBoard.pvd (caseToVTK writes them) and
-    renders, for every write time, the deformed membrane cut at its mid-plane (the half nearer
-    the camera removed, so the particles inside show), the particles as spheres of their own
-    radius coloured by chamber, and the end board: a side view along y (the plane the finger
-    bends in) and a three-quarter view. Also the first and last side views side by side and an
+    Reads VTK/membrane.pvd, VTK/particles.pvd, VTK/endBoard.pvd and, for a grasp, VTK/object.pvd
+    (caseToVTK writes them) and renders, for every write time, the deformed membrane cut at its
+    mid-plane (the half nearer the camera removed, so the particles inside show), the particles
+    as spheres of their own radius coloured by chamber, the end boards, and the grasped object
+    whole (green, not cut: it sits between the fingers): a side view along y (the plane the
+    finger bends in) and a three-quarter view. Also the first and last side views side by side and an
     animation of the run (GIF). Renders offscreen: without a display it runs itself under
     xvfb-run (Debian's xvfb). Writes postProcessing/renderCase/0/ (each file atomically).
 
@@ -25,6 +26,7 @@ CHAMBER_COLOURS = {1: (0.85, 0.33, 0.10), 2: (0.00, 0.45, 0.74)}   # chamber 1 o
 OTHER_COLOUR = (0.5, 0.5, 0.5)
 MEMBRANE_COLOUR = (0.80, 0.80, 0.78)
 BOARD_COLOUR = (0.25, 0.25, 0.25)
+OBJECT_COLOUR = (0.30, 0.65, 0.30)
 
 
 def fail(message: str) -> None:
@@ -181,12 +183,17 @@ class Scene:
                 return
         self.add_surface(surface, BOARD_COLOUR)
 
+    def add_object(self, surface_data) -> None:
+        surface = self.vtk.vtkDataSetSurfaceFilter()
+        surface.SetInputData(surface_data)
+        self.add_surface(surface, OBJECT_COLOUR)
+
     def add_label(self, text: str) -> None:
         label = self.vtk.vtkTextActor()
         label.SetInput(text)
         label.GetTextProperty().SetColor(0, 0, 0)
         label.GetTextProperty().SetFontSize(18)
-        label.SetPosition(10, self.window.GetSize()[1] - 30)   # at the top, clear of the finger's free end
+        label.SetPosition(10, self.window.GetSize()[1] - 26 * (1 + text.count("\n")))   # at the top, clear of the finger's free end
         self.renderer.AddViewProp(label)
 
     def camera(self, view: str, bounds: tuple[float, ...]) -> None:
@@ -285,6 +292,7 @@ def main(argv: list[str]) -> int:
     membranes = read_collection(vtk_dir / "membrane.pvd")
     particles = dict(read_collection(vtk_dir / "particles.pvd")) if (vtk_dir / "particles.pvd").exists() else {}
     boards = dict(read_collection(vtk_dir / "endBoard.pvd")) if (vtk_dir / "endBoard.pvd").exists() else {}
+    objects = dict(read_collection(vtk_dir / "object.pvd")) if (vtk_dir / "object.pvd").exists() else {}
     if args.times:
         wanted = [float(t) for t in args.times.split()]
         chosen = [(t, f) for t, f in membranes if any(abs(t - w) <= 1e-9 * max(1.0, abs(w)) for w in wanted)]
@@ -313,8 +321,10 @@ def main(argv: list[str]) -> int:
             if t in boards:
                 b = grid.GetBounds()
                 scene.add_board(scene.read(boards[t]), board_thickness, [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
-            scene.add_label(f"t = {t:g} s   ({'side, along y' if view == 'side' else 'three-quarter'}; cut at y = {1e3 * cut_y:.1f} mm; "
-                            "chamber 1 orange, chamber 2 blue)")
+            if t in objects:
+                scene.add_object(scene.read(objects[t]))
+            scene.add_label(f"t = {t:g} s   ({'side, along y' if view == 'side' else 'three-quarter'}; cut at y = {1e3 * cut_y:.1f} mm)\n"
+                            f"chamber 1 orange, chamber 2 blue{', object green' if objects else ''}")
             scene.camera(view, bounds)
             path = out / f"{view}_{t:g}.png"
             scene.write_png(path)

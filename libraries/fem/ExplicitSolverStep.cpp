@@ -145,8 +145,9 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
         bodyExternal_ += applied.squaredNorm();
         const Eigen::Matrix3d inertiaWorld = s.rotation * body.inertia * s.rotation.transpose();
         const double damp = 0.5 * alpha * dtAverage;
-        s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
+        // v_(n-1/2), kept before the update: the kinetic product and the damping's midpoint need it.
         const Eigen::Vector3d oldVelocity = s.velocity, oldAngular = s.angularVelocity;
+        s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
         const Eigen::Vector3d gyroscopic = s.angularVelocity.cross(inertiaWorld * s.angularVelocity);
         s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopic)) / (1 + damp);
         const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;

@@ -137,5 +137,39 @@ TEST(RigidBody, TiedEndBoardFollowsEulerBernoulliTip)
     EXPECT_NEAR(deflection, expectedDeflection, 0.02 * expectedDeflection);
 }
 
+// A free block whose every node is tied to one heavy rigid body, pushed by a constant force
+// against mass damping alpha: nothing deforms, so the work of the force is the body's kinetic
+// energy plus what the damping took. The account books the kinetic energy at t_n as the product
+// 1/2 m v_(n-1/2) v_(n+1/2), for which the force's trapezoidal work is exact; the body's damping
+// is booked with the midpoint velocity, which leaves a first-order error, about alpha dt of the
+// energy scale (measured 0.78 alpha dt, halving with dt). Booked with v_(n+1/2) in place of
+// v_(n-1/2), the error was 45 % by the second step, and the solver stopped the run.
+double freeTiedBodyBalance(double dt, int steps, double alpha)
+{
+    const mesh::HexMesh block = mesh::boxMesh({0, 0, 0}, {0.01, 0.01, 0.01}, {1, 1, 1});
+    SolverOptions options;
+    options.massDamping = alpha;
+    ExplicitSolver solver(block, StVenantKirchhoff::fromYoungAndPoisson(1e6, 0.3), options);
+    std::vector<std::int32_t> all(block.nodes.size());
+    for (std::size_t n = 0; n < all.size(); ++n) all[n] = static_cast<std::int32_t>(n);
+    solver.tieRigidBody(all, RigidBodyProperties::box(7800.0, {0.01, 0.01, 0.01}, {0.005, 0.005, 0.005}));
+    solver.addPointLoad(all, {0.1, 0.0, 0.0});
+    for (int k = 0; k < steps; ++k) solver.step(dt);
+    const EnergyAccount& e = solver.energy();
+    std::cout << "free tied body, dt " << dt << " s: kinetic " << e.kinetic << " J, damping " << e.damping << " J, work " << e.externalWork
+              << " J, balance " << e.relativeBalanceError() << " of the scale (alpha dt " << alpha * dt << ")\n";
+    EXPECT_GT(e.kinetic, 0.1 * e.externalWork);
+    EXPECT_GT(e.damping, 0.1 * e.externalWork);
+    return e.relativeBalanceError();
+}
+
+TEST(RigidBody, FreeTiedBodyKeepsTheEnergyBalanceUnderDamping)
+{
+    const double alpha = 20.0;
+    const double coarse = freeTiedBodyBalance(1e-4, 200, alpha), fine = freeTiedBodyBalance(5e-5, 400, alpha);
+    EXPECT_LT(coarse, 1.2 * alpha * 1e-4);
+    EXPECT_NEAR(coarse / fine, 2.0, 0.1);   // first order in dt
+}
+
 } // namespace
 } // namespace softgrain::fem

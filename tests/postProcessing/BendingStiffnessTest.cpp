@@ -100,6 +100,17 @@ TEST(BendingStiffness, BadInputIsAnErrorNamingTheFile)
     EXPECT_EQ(r.exitCode, 1) << r.log;
     EXPECT_NE(r.log.find("lod"), std::string::npos) << r.log;
 
+    // An unknown probe names the valid ones; a pad without the object probe is refused.
+    writeFile(dir / "system" / "bendingStiffnessDict", kHeader + "load 0.01; rampTime 1; holdTime 1; probe poke;\n");
+    r = synthetic::runApplication(BENDING_STIFFNESS_EXE, dir, "-solver /bin/false");
+    EXPECT_EQ(r.exitCode, 1) << r.log;
+    EXPECT_NE(r.log.find("object"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("tipLoad"), std::string::npos) << r.log;
+    writeFile(dir / "system" / "bendingStiffnessDict", kHeader + "load 0.01; rampTime 1; holdTime 1; pad { friction 1; }\n");
+    r = synthetic::runApplication(BENDING_STIFFNESS_EXE, dir, "-solver /bin/false");
+    EXPECT_EQ(r.exitCode, 1) << r.log;
+    EXPECT_NE(r.log.find("probe object"), std::string::npos) << r.log;
+
     // A straight finger has no bending to oppose: the direction must be given.
     writeFile(dir / "system" / "bendingStiffnessDict", kHeader + "load 0.01; rampTime 1; holdTime 1;\n");
     r = synthetic::runApplication(BENDING_STIFFNESS_EXE, dir, "-solver /bin/false");
@@ -133,11 +144,11 @@ TEST(BendingStiffness, BadInputIsAnErrorNamingTheFile)
 // and the measured angle (the last axis segment, inside the tip cap) adds the cap's shear angle
 // N' / (kappa G A_solid), kappa = 5/6. phi_max = 0 and z' = L give S_a = N' L / (psi + gamma).
 // Euler-Bernoulli for the uniform hollow section, 2 E I / L, differs from it by 0.4%.
-TEST(BendingStiffness, CantileverAgainstBeamTheory)
+// The cantilever case of CantileverAgainstBeamTheory (below), actuated straight, with the probe's
+// dictionary ending in `probeEntries`.
+fs::path straightCantilever(const std::string& name, const Beam& beam, const std::string& probeEntries)
 {
-    const Beam beam;
-    const double E = 1e6, nu = 0.3, G = E / (2 * (1 + nu)), load = 0.03;
-    const auto dir = synthetic::makeMeshedCase("bendingStiffnessCantilever", beam.meshDict(0.005));
+    const auto dir = synthetic::makeMeshedCase(name, beam.meshDict(0.005));
     writeFile(dir / "system" / "controlDict", kHeader + R"(
 startFrom startTime; startTime 0; endTime 0.01; writeInterval 0.01; progressInterval 5;
 deterministic yes; gravity (0 0 0);
@@ -158,7 +169,15 @@ particles { pmma { density 1180; youngsModulus 2.91e9; poissonRatio 0.38; } }
     writeFile(dir / "0" / "particles", "# softgrain particles 1\n# columns: chamber material radius[m] mass[kg] x y z[m] vx vy vz[m/s] wx wy wz[rad/s]\n0\n");
     writeFile(dir / "system" / "bendingStiffnessDict",
               kHeader + "load 0.03; direction (1 0 0); rampTime 0.3; holdTime 0.3; writeInterval 0.05;\n"
-                        "quasiStatic { membraneDamping 30; kineticDamping no; }\n");
+                        "quasiStatic { membraneDamping 30; kineticDamping no; }\n" + probeEntries);
+    return dir;
+}
+
+TEST(BendingStiffness, CantileverAgainstBeamTheory)
+{
+    const Beam beam;
+    const double E = 1e6, nu = 0.3, G = E / (2 * (1 + nu)), load = 0.03;
+    const auto dir = straightCantilever("bendingStiffnessCantilever", beam, "");
 
     const auto actuation = synthetic::runApplication(DEM_FEM_SOLVER_EXE, dir);
     ASSERT_EQ(actuation.exitCode, 0) << actuation.log;
@@ -198,4 +217,48 @@ particles { pmma { density 1180; youngsModulus 2.91e9; poissonRatio 0.38; } }
     const auto again = synthetic::runApplication(BENDING_STIFFNESS_EXE, dir, std::string("-solver ") + DEM_FEM_SOLVER_EXE);
     EXPECT_EQ(again.exitCode, 1) << again.log;
     EXPECT_NE(again.log.find("-overwrite"), std::string::npos) << again.log;
+}
+
+// Eq. 6 by contact with an object (bendingStiffnessDict `probe object`): the same cantilever, a free
+// rigid pad (a box 5 x 36 x 13 mm from 1 mm below the tip face up its -x side) pushed by N' =
+// 0.03 N along +x. At rest the contact's resultant passes through the pad's centre, 5.5 mm above
+// the tip face: the beam carries N' at a = L - 5.5 mm, with no load beyond it, so the tip section
+// turns by psi(a) = N' / E (int_0^c (a - s) / I_solid ds + int_c^a (a - s) / I_hollow ds) and the
+// last segment adds no shear angle. Eq. 6 with z' = L (the tip's height, as the paper's): S_a =
+// N' L / psi(a), 5.2 % above the tip load's. Measured: -0.99 % (the tip load's test: -0.50 %); the
+// contact carries N' to within the printed percentage.
+TEST(BendingStiffness, CantileverPressedByAPadAgainstBeamTheory)
+{
+    const Beam beam;
+    const double E = 1e6, load = 0.03;
+    const auto dir = straightCantilever("bendingStiffnessCantileverPad", beam, "probe object;\npad { friction 1; }\n");
+    const auto actuation = synthetic::runApplication(DEM_FEM_SOLVER_EXE, dir);
+    ASSERT_EQ(actuation.exitCode, 0) << actuation.log;
+    const auto run = synthetic::runApplication(BENDING_STIFFNESS_EXE, dir, std::string("-solver ") + DEM_FEM_SOLVER_EXE);
+    const auto probe = dir / "postProcessing" / "bendingStiffness" / "0.01" / "probe";
+    ASSERT_EQ(run.exitCode, 0) << run.log << std::ifstream(probe / "log.demFemSolver").rdbuf();
+    const auto padLine = run.log.find("Pad contact at t = ");
+    ASSERT_NE(padLine, std::string::npos) << run.log;
+    std::printf("%s\n", run.log.substr(padLine, run.log.find('\n', padLine) - padLine).c_str());
+    EXPECT_EQ(run.log.find("Warning: the pad"), std::string::npos) << run.log;
+    EXPECT_TRUE(fs::exists(probe / "constant" / "objectProperties"));
+
+    const auto file = dir / "postProcessing" / "bendingStiffness" / "0.01" / "bendingStiffness.dat";
+    const auto table = readTable(file);
+    const auto col = [&](const char* name) { return table.column(name, file); };
+    const auto& first = table.rows.front();
+    const auto& last = table.rows.back();
+    const double turn = first[col("phi")] - last[col("phi")];
+    const double lastChange = std::abs(table.rows[table.rows.size() - 2][col("phi")] - last[col("phi")]);
+    EXPECT_LT(lastChange, 0.005 * turn);
+    EXPECT_GT(last[col("delta_x")], 0.0) << "the pad pushes along +x";
+    const double measured = load * last[col("zPrime")] / (turn * kPi / 180);
+
+    const double L = beam.L, c = beam.t1, Is = beam.solidI(), Ih = beam.hollowI();
+    const double a = L - (0.5 * 0.013 - 0.001);
+    const double psi = load / E * ((a * c - c * c / 2) / Is + (a - c) * (a - c) / (2 * Ih));
+    const double reference = load * L / psi;
+    std::printf("S_a by the pad %.6g N m/rad, beam theory with the load at the pad's centre %.6g (%+.2f%%)\n", measured, reference,
+                100 * (measured / reference - 1));
+    EXPECT_NEAR(measured / reference, 1.0, 0.03);
 }

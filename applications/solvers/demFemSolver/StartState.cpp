@@ -34,7 +34,12 @@ void restoreRestart(coupling::CoupledSolver& solver, const std::filesystem::path
 {
     solver.fem().restoreState(coupling::readFemState(dir / "fem.state"));
     solver.dem().restoreState(coupling::readDemState(dir / "dem.state"));
-    if (solver.object()) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
+    // An object added to a case after this time was written (bendingStiffness' probe object)
+    // enters the run here at its dictionary's pose, at rest.
+    if (solver.object()) {
+        if (std::filesystem::exists(dir / "object.state")) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
+        else std::printf("Object: none in %s (no object.state): it enters the run here at constant/objectProperties' pose\n", name.c_str());
+    }
     const auto state = core::Dictionary::readFile(dir / "solverState");
     solver.restoreTimeSteps(state.getPositive("demTimeStep"), state.getPositive("femTimeStep"));
     std::printf("Restarted from %s: membrane (fem.state), particles and their contact springs (dem.state), cycle %lld\n", name.c_str(),

@@ -20,6 +20,19 @@
 //         writeInterval 0.1;            // s, probe time directories (default rampTime / 10)
 //         quasiStatic   { membraneDamping 40; kineticDamping yes; }   // optional: replaces
 //                                       // these entries of controlDict's quasiStatic in the probe
+//         probe         tipLoad;        // tipLoad (default): N' on the end board's nodes | object:
+//                                       // a free rigid pad pressed against the tip's side by N'
+//         pad           { thickness 0.005; height 0.013; friction 1; stiffness 5e7; density 1000; }
+//                                       // optional, probe object: the pad (a box as wide as the
+//                                       // finger is deep plus 20 %, from 1 mm below the tip face
+//                                       // up the side the load pushes), its contact, its density
+//
+//     With `probe object` the probe case has no tipLoad but a constant/objectProperties: the pad,
+//     placed 0.05 mm off the side face at the tip and turned with the end board (the tip face's
+//     best-fit rotation), free, without gravity, released at <t> and pushed by N' along the load's
+//     direction, ramped as the tip load (the paper's "contact with an object"). At rest the
+//     contact carries N' through the pad's centre: the report prints the contact's force along the
+//     load beside N' and the pad centre's height above the tip.
 //
 // Usage
 //     bendingStiffness [-case DIR] [-time T | -latestTime] [-load N] [-direction '(x y z)']
@@ -39,6 +52,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "core/Application.hpp"
 #include "core/Dictionary.hpp"
@@ -65,7 +80,15 @@ struct ProbeSettings {
     std::optional<Eigen::Vector3d> direction; // empty: oppose the bending
     double rampTime = 0, holdTime = 0, writeInterval = 0;
     std::vector<std::pair<std::string, std::string>> quasiStatic;   // keyword, value text
+    bool byObject = false;                    // probe object: a pad pressed against the tip's side
+    struct Pad {
+        double thickness = 0.005, height = 0.013, friction = 1.0, stiffness = 5e7, density = 1000.0;
+    } pad;
 };
+
+const std::vector<std::string> kProbes{"object", "tipLoad"};
+constexpr double kPadGap = 5e-5;      // m: the pad starts this far off the side face
+constexpr double kPadBelowTip = 1e-3; // m: the pad reaches this far below the tip face (its corner nodes inside)
 
 std::string valueText(const core::Entry& e)
 {
@@ -122,14 +145,84 @@ ProbeSettings readSettings(const core::Case& theCase, const core::ArgList& args)
             s.quasiStatic.emplace_back(keyword, valueText(q.entry(keyword)));
         }
     }
+    s.byObject = dict.getChoiceOrDefault("probe", kProbes, "tipLoad") == "object";
+    if (dict.found("pad")) {
+        if (!s.byObject) throw dict.error("pad", "is read with 'probe object' only (the probe is tipLoad)");
+        const auto& p = dict.subDict("pad");
+        s.pad.thickness = p.getPositiveOrDefault("thickness", s.pad.thickness);
+        s.pad.height = p.getPositiveOrDefault("height", s.pad.height);
+        s.pad.friction = p.getOrDefault<double>("friction", s.pad.friction);
+        if (!(s.pad.friction >= 0)) throw p.error("friction", "expected a Coulomb friction coefficient >= 0");
+        s.pad.stiffness = p.getPositiveOrDefault("stiffness", s.pad.stiffness);
+        s.pad.density = p.getPositiveOrDefault("density", s.pad.density);
+    }
     dict.checkAllRead();
     return s;
+}
+
+// Where the pad goes: against the finger's side that faces away from the load's direction, at the
+// tip, turned with the tip face. In the reference (mesh) frame the finger hangs along -z with its
+// sides normal to x; the tip face's best-fit rotation and its centre carry that frame to now.
+struct PadPose {
+    Eigen::Vector3d centre, size, rotationVector;
+    double heightAboveTip = 0;   // of the pad's centre, along the finger, m
+};
+
+PadPose placePad(const mesh::HexMesh& mesh, const mesh::NodeCoordinates& now, const Eigen::Vector3d& direction, const ProbeSettings::Pad& pad)
+{
+    const auto tip = mesh.nodesOf("tip");
+    std::vector<Eigen::Vector3d> reference, current;
+    for (const auto n : tip) {
+        const auto k = static_cast<std::size_t>(n);
+        reference.emplace_back(mesh.nodes.x[k], mesh.nodes.y[k], mesh.nodes.z[k]);
+        current.emplace_back(now.x[k], now.y[k], now.z[k]);
+    }
+    Eigen::Vector3d referenceCentre = Eigen::Vector3d::Zero(), currentCentre = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < reference.size(); ++i) {
+        referenceCentre += reference[i] / double(reference.size());
+        currentCentre += current[i] / double(current.size());
+    }
+    const Eigen::Matrix3d rotation = bestFitRotation(reference, current);
+    const auto [xMin, xMax] = std::minmax_element(mesh.nodes.x.begin(), mesh.nodes.x.end());
+    const auto [yMin, yMax] = std::minmax_element(mesh.nodes.y.begin(), mesh.nodes.y.end());
+    // The load's direction in the reference frame decides the side: pushing towards +x the pad
+    // sits on the -x side.
+    const double along = (rotation.transpose() * direction).x();
+    const double x = along > 0 ? *xMin - kPadGap - 0.5 * pad.thickness : *xMax + kPadGap + 0.5 * pad.thickness;
+    const double lift = 0.5 * pad.height - kPadBelowTip;
+    const Eigen::Vector3d inReference(x, referenceCentre.y(), referenceCentre.z() + lift);
+    const Eigen::AngleAxisd turn(rotation);
+    return {currentCentre + rotation * (inReference - referenceCentre), Eigen::Vector3d(pad.thickness, 1.2 * (*yMax - *yMin), pad.height),
+            turn.angle() * turn.axis(), lift};
+}
+
+void writePadObject(const fs::path& file, const PadPose& pose, const Eigen::Vector3d& force, const core::TimeDirectory& start, const ProbeSettings& s)
+{
+    auto object = core::Dictionary::parse("", file.string());
+    object.set("shape", "box");
+    object.setSubDict("box").set("size", vectorText(pose.size));
+    object.set("density", number(s.pad.density));
+    object.set("centre", vectorText(pose.centre));
+    object.set("orientation", vectorText(pose.rotationVector));
+    object.set("motion", "free");
+    object.set("releaseTime", start.name);
+    object.set("gravity", "(0 0 0)");
+    auto& pull = object.setSubDict("pull");
+    pull.set("force", vectorText(force));
+    pull.set("startTime", start.name);
+    pull.set("rampTime", number(s.rampTime));
+    auto& contact = object.setSubDict("contact");
+    contact.set("stiffness", number(s.pad.stiffness));
+    contact.set("friction", number(s.pad.friction));
+    contact.set("dampingRatio", "0.5");
+    contact.set("maxPenetration", number(0.5 * s.pad.thickness));
+    object.writeFile(file, "objectProperties");
 }
 
 // Copies system/, constant/ and the start time directory into the probe case and sets its
 // dictionaries (through the dictionary writer, as setDict does).
 void prepareProbe(const core::Case& theCase, const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& force,
-                  const ProbeSettings& s)
+                  const ProbeSettings& s, const std::optional<PadPose>& pad)
 {
     fs::create_directories(probe);
     for (const char* dir : {"system", "constant"}) fs::copy(theCase.root() / dir, probe / dir, fs::copy_options::recursive);
@@ -148,11 +241,18 @@ void prepareProbe(const core::Case& theCase, const fs::path& probe, const core::
     control.writeFile(probeCase.system("controlDict"), "controlDict");
 
     auto actuation = core::Dictionary::readFile(probeCase.constant("actuationProperties"));
-    if (actuation.remove("tipLoad")) std::printf("Note: the case's tipLoad is replaced by the probe's in the probe case\n");
-    auto& tip = actuation.setSubDict("tipLoad");
-    tip.set("force", vectorText(force));
-    tip.set("startTime", start.name);
-    tip.set("rampTime", number(s.rampTime));
+    if (actuation.remove("tipLoad")) std::printf("Note: the case's tipLoad is %s in the probe case\n", pad ? "removed" : "replaced by the probe's");
+    if (pad) {
+        if (fs::exists(probeCase.constant("objectProperties")))
+            throw core::InputError({theCase.constant("objectProperties").string(), 0}, "",
+                                   "the case has an object already: probe object needs the finger alone (use probe tipLoad)");
+        writePadObject(probeCase.constant("objectProperties"), *pad, force, start, s);
+    } else {
+        auto& tip = actuation.setSubDict("tipLoad");
+        tip.set("force", vectorText(force));
+        tip.set("startTime", start.name);
+        tip.set("rampTime", number(s.rampTime));
+    }
     actuation.writeFile(probeCase.constant("actuationProperties"), "actuationProperties");
     if (actuation.found("actuationTime") && actuation.get<double>("actuationTime") > start.value * (1 + 1e-9))
         std::printf("Note: time %s is before the end of the actuation (actuationTime %g s): the actuation goes on during the probe\n",
@@ -199,6 +299,29 @@ int runSolver(const std::string& solver, const fs::path& probe, const fs::path& 
     while (waitpid(pid, &status, 0) < 0)
         if (errno != EINTR) return 127;
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The contact's force on the finger along the load at the probe's last record
+// (postProcessing/demFemSolver/<t>/objectForce.dat: the membrane's force on the object, so minus it).
+void reportPadContact(const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& direction, double load)
+{
+    const fs::path file = probe / "postProcessing" / "demFemSolver" / start.name / "objectForce.dat";
+    std::FILE* in = std::fopen(file.c_str(), "r");
+    if (!in) throw std::runtime_error("the probe wrote no " + file.string());
+    char line[8192];
+    std::string last;
+    while (std::fgets(line, sizeof line, in))
+        if (line[0] != '#') last = line;
+    std::fclose(in);
+    double t = 0, cx = 0, cy = 0, cz = 0, fx = 0, fy = 0, fz = 0, contacts = 0;
+    if (std::sscanf(last.c_str(), "%lf %lf %lf %lf %lf %lf %lf %lf", &t, &cx, &cy, &cz, &fx, &fy, &fz, &contacts) != 8)
+        throw std::runtime_error(file.string() + ": no record to read the pad's contact from");
+    const double along = -Eigen::Vector3d(fx, fy, fz).dot(direction);
+    std::printf("Pad contact at t = %.6g s: %.0f nodes, force along the load %.9g N (N' = %.9g N, %+.3g %%)\n", t, contacts, along, load,
+                100 * (along / load - 1));
+    if (std::abs(along / load - 1) > 0.02)
+        std::printf("Warning: the pad's contact carries %.3g %% of N': the probe is not at rest, or the pad slid off the tip; S_a uses N'\n",
+                    100 * along / load);
 }
 
 } // namespace
@@ -255,8 +378,10 @@ int main(int argc, char* argv[])
         // Prepared under a hidden name and renamed into place: a probe folder that exists is complete.
         const fs::path preparing = directory / ".probe.preparing";
         fs::remove_all(preparing);
+        std::optional<PadPose> pad;
+        if (settings.byObject) pad = placePad(mesh, startState.position, direction, settings.pad);
         try {
-            prepareProbe(theCase, preparing, start, force, settings);
+            prepareProbe(theCase, preparing, start, force, settings, pad);
         } catch (...) {
             fs::remove_all(preparing);
             throw;
@@ -265,8 +390,12 @@ int main(int argc, char* argv[])
         fs::rename(preparing, probe);
         const fs::path log = probe / "log.demFemSolver";
         const std::string solver = solverExecutable(args);
-        std::printf("Probe case %s: tip load (%g %g %g) N from t = %s s over %g s, held %g s\n", probe.string().c_str(), force.x(), force.y(),
-                    force.z(), start.name.c_str(), settings.rampTime, settings.holdTime);
+        std::printf("Probe case %s: %s (%g %g %g) N from t = %s s over %g s, held %g s\n", probe.string().c_str(),
+                    pad ? "a pad pressed against the tip's side by" : "tip load", force.x(), force.y(), force.z(), start.name.c_str(), settings.rampTime,
+                    settings.holdTime);
+        if (pad)
+            std::printf("Pad: box %g x %g x %g m centred at (%g %g %g) m, %g m above the tip face, turned with the end board\n", pad->size.x(),
+                        pad->size.y(), pad->size.z(), pad->centre.x(), pad->centre.y(), pad->centre.z(), pad->heightAboveTip);
         std::printf("Running %s -case %s (log: %s)\n", solver.c_str(), probe.string().c_str(), log.string().c_str());
         std::fflush(stdout);
         const int status = runSolver(solver, probe, log);
@@ -310,6 +439,7 @@ int main(int argc, char* argv[])
         std::printf("Convergence: the tip angle changed by %.3g%% of the turn over the last write interval\n", 100 * std::abs(lastChange) / turn);
         std::printf("N' = %.9g N\nz' = %.9g m\nphi_max - phi' = %.9g deg\nS_a = %.9g N m/rad\nS_a = %.9g N m/deg\n", settings.load, last.tipHeight, turn,
                     stiffness, stiffness * kDegree);
+        if (pad) reportPadContact(probe, start, direction, settings.load);
         std::printf("\nWrote %s\n", (directory / files[0]).string().c_str());
         return 0;
     });

@@ -129,21 +129,6 @@ TEST(BendingStiffness, BadInputIsAnErrorNamingTheFile)
     EXPECT_FALSE(fs::exists(dir / "postProcessing" / "bendingStiffness" / "1" / "bendingStiffness.dat"));
 }
 
-// The must-show of issue 6: bendingStiffness on a FEM-only cantilever of known bending
-// stiffness agrees with beam theory within 3%.
-//
-// The finger: dual chamber, a = 10 mm, walls t0 = t2 = 4 mm, caps t1 = 4 mm, b = 30 mm,
-// L = 250 mm (L / W = 7.8), empty chambers, St Venant-Kirchhoff E = 1 MPa, nu = 0.3, fixed
-// root face. Stage 1: a shrinkage of -1e-6 (straight). Stage 2 (bendingStiffness): a tip load of
-// 0.03 N along +x (tip deflection ~ 1.1% of L: small-deflection theory holds to ~1e-4), ramped
-// over 0.3 s and held 0.3 s, mass damping 30 1/s (0.8 of critical for the first mode, omega_1 =
-// 19 rad/s).
-//
-// Reference (Timoshenko beam with a stepped section): the tip section turns by
-//     psi = N' int_0^L (L - s) / (E I(s)) ds, I = I_solid on the caps, I_hollow between,
-// and the measured angle (the last axis segment, inside the tip cap) adds the cap's shear angle
-// N' / (kappa G A_solid), kappa = 5/6. phi_max = 0 and z' = L give S_a = N' L / (psi + gamma).
-// Euler-Bernoulli for the uniform hollow section, 2 E I / L, differs from it by 0.4%.
 // The cantilever case of CantileverAgainstBeamTheory (below), actuated straight, with the probe's
 // dictionary ending in `probeEntries`.
 fs::path straightCantilever(const std::string& name, const Beam& beam, const std::string& probeEntries)
@@ -173,6 +158,21 @@ particles { pmma { density 1180; youngsModulus 2.91e9; poissonRatio 0.38; } }
     return dir;
 }
 
+// The must-show of issue 6: bendingStiffness on a FEM-only cantilever of known bending
+// stiffness agrees with beam theory within 3%.
+//
+// The finger: dual chamber, a = 10 mm, walls t0 = t2 = 4 mm, caps t1 = 4 mm, b = 30 mm,
+// L = 250 mm (L / W = 7.8), empty chambers, St Venant-Kirchhoff E = 1 MPa, nu = 0.3, fixed
+// root face. Stage 1: a shrinkage of -1e-6 (straight). Stage 2 (bendingStiffness): a tip load of
+// 0.03 N along +x (tip deflection ~ 1.1% of L: small-deflection theory holds to ~1e-4), ramped
+// over 0.3 s and held 0.3 s, mass damping 30 1/s (0.8 of critical for the first mode, omega_1 =
+// 19 rad/s).
+//
+// Reference (Timoshenko beam with a stepped section): the tip section turns by
+//     psi = N' int_0^L (L - s) / (E I(s)) ds, I = I_solid on the caps, I_hollow between,
+// and the measured angle (the last axis segment, inside the tip cap) adds the cap's shear angle
+// N' / (kappa G A_solid), kappa = 5/6. phi_max = 0 and z' = L give S_a = N' L / (psi + gamma).
+// Euler-Bernoulli for the uniform hollow section, 2 E I / L, differs from it by 0.4%.
 TEST(BendingStiffness, CantileverAgainstBeamTheory)
 {
     const Beam beam;

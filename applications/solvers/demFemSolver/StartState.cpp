@@ -1,5 +1,6 @@
 #include "StartState.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -35,10 +36,14 @@ void restoreRestart(coupling::CoupledSolver& solver, const std::filesystem::path
     solver.fem().restoreState(coupling::readFemState(dir / "fem.state"));
     solver.dem().restoreState(coupling::readDemState(dir / "dem.state"));
     // An object added to a case after this time was written (bendingStiffness' probe object)
-    // enters the run here at its dictionary's pose, at rest.
-    if (solver.object()) {
-        if (std::filesystem::exists(dir / "object.state")) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
-        else std::printf("Object: none in %s (no object.state): it enters the run here at constant/objectProperties' pose\n", name.c_str());
+    // enters the run here at its dictionary's pose, at rest: only one that cannot have moved
+    // before this time (free and held until now or later, or prescribed to start now or later).
+    // Any other object without its state is a restart that lost it, and is refused.
+    if (const fem::RigidObject* object = solver.object()) {
+        const double t = solver.time() - 1e-9 * std::max(1.0, solver.time());   // the time directory's name, to rounding
+        const bool stillAtRest = object->motion == fem::ObjectMotion::free ? object->releaseTime >= t : object->prescribed.startTime >= t;
+        if (std::filesystem::exists(dir / "object.state") || !stillAtRest) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
+        else std::printf("Object: none in %s (no object.state), held until then: it enters the run here at constant/objectProperties' pose\n", name.c_str());
     }
     const auto state = core::Dictionary::readFile(dir / "solverState");
     solver.restoreTimeSteps(state.getPositive("demTimeStep"), state.getPositive("femTimeStep"));

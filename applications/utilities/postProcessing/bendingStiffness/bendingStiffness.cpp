@@ -4,7 +4,8 @@
 //     The second stage of the paper's Sec. 2.1: from an actuated time directory <t> (default the
 //     latest), prepares a probe case postProcessing/bendingStiffness/<t>/probe/ (a copy of the
 //     case's system/, constant/ and <t>/), adds a tip load to its constant/actuationProperties
-//     (tipLoad { force; startTime <t>; rampTime; }), sets its controlDict to start at <t> and
+//     (tipLoad { force; startTime <t>; rampTime; }) or, with `probe object`, a pad pressed against
+//     the tip (constant/objectProperties, below), sets its controlDict to start at <t> and
 //     end after the ramp and a hold, and runs demFemSolver there (log: probe/log.demFemSolver).
 //     The case itself is not touched. Then, at every probe time, measures the load, the tip
 //     displacement, phi_max and the signed tip angle phi, writes
@@ -48,6 +49,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -161,14 +163,18 @@ ProbeSettings readSettings(const core::Case& theCase, const core::ArgList& args)
 }
 
 // Where the pad goes: against the finger's side that faces away from the load's direction, at the
-// tip, turned with the tip face. In the reference (mesh) frame the finger hangs along -z with its
-// sides normal to x; the tip face's best-fit rotation and its centre carry that frame to now.
+// tip, turned with the tip face. The tip face's best-fit rotation R and its centre carry the
+// reference (mesh) frame, where the finger hangs along -z with its sides normal to x, to now. The
+// nodes as they are now, taken back into that frame, give the side's position over the pad's
+// height: a bent finger's side curves by kappa h^2 / 2 over it, so the pad goes off the side's
+// outermost node there, not off the tip's corner.
 struct PadPose {
     Eigen::Vector3d centre, size, rotationVector;
     double heightAboveTip = 0;   // of the pad's centre, along the finger, m
 };
 
-PadPose placePad(const mesh::HexMesh& mesh, const mesh::NodeCoordinates& now, const Eigen::Vector3d& direction, const ProbeSettings::Pad& pad)
+PadPose placePad(const mesh::HexMesh& mesh, const mesh::NodeCoordinates& now, const Eigen::Vector3d& direction, const ProbeSettings::Pad& pad,
+                 const fs::path& dictFile)
 {
     const auto tip = mesh.nodesOf("tip");
     std::vector<Eigen::Vector3d> reference, current;
@@ -183,12 +189,22 @@ PadPose placePad(const mesh::HexMesh& mesh, const mesh::NodeCoordinates& now, co
         currentCentre += current[i] / double(current.size());
     }
     const Eigen::Matrix3d rotation = bestFitRotation(reference, current);
-    const auto [xMin, xMax] = std::minmax_element(mesh.nodes.x.begin(), mesh.nodes.x.end());
-    const auto [yMin, yMax] = std::minmax_element(mesh.nodes.y.begin(), mesh.nodes.y.end());
-    // The load's direction in the reference frame decides the side: pushing towards +x the pad
-    // sits on the -x side.
+    // The load's direction in the tip frame decides the side: pushing towards +x the pad sits on
+    // the -x side. A tip turned 45 deg or more from the load would let the pad slide off.
     const double along = (rotation.transpose() * direction).x();
-    const double x = along > 0 ? *xMin - kPadGap - 0.5 * pad.thickness : *xMax + kPadGap + 0.5 * pad.thickness;
+    if (std::abs(along) < std::cos(std::numbers::pi / 4))
+        throw core::InputError({dictFile.string(), 0}, "probe",
+                               "the tip has turned 45 deg or more from the load's direction: a pad pushed along it would slide off the tip's side; "
+                               "use probe tipLoad");
+    const double sense = along > 0 ? -1.0 : 1.0;   // the side, -x or +x in the tip frame
+    const double bottom = referenceCentre.z() - kPadBelowTip, top = bottom + pad.height;
+    double side = -std::numeric_limits<double>::infinity();   // outermost node along `sense` over the band
+    const auto [yMin, yMax] = std::minmax_element(mesh.nodes.y.begin(), mesh.nodes.y.end());
+    for (std::size_t k = 0; k < mesh.nodes.x.size(); ++k) {
+        const Eigen::Vector3d q = rotation.transpose() * (Eigen::Vector3d(now.x[k], now.y[k], now.z[k]) - currentCentre) + referenceCentre;
+        if (q.z() >= bottom && q.z() <= top) side = std::max(side, sense * q.x());
+    }
+    const double x = sense * (side + kPadGap + 0.5 * pad.thickness);
     const double lift = 0.5 * pad.height - kPadBelowTip;
     const Eigen::Vector3d inReference(x, referenceCentre.y(), referenceCentre.z() + lift);
     const Eigen::AngleAxisd turn(rotation);
@@ -306,18 +322,12 @@ int runSolver(const std::string& solver, const fs::path& probe, const fs::path& 
 void reportPadContact(const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& direction, double load)
 {
     const fs::path file = probe / "postProcessing" / "demFemSolver" / start.name / "objectForce.dat";
-    std::FILE* in = std::fopen(file.c_str(), "r");
-    if (!in) throw std::runtime_error("the probe wrote no " + file.string());
-    char line[8192];
-    std::string last;
-    while (std::fgets(line, sizeof line, in))
-        if (line[0] != '#') last = line;
-    std::fclose(in);
-    double t = 0, cx = 0, cy = 0, cz = 0, fx = 0, fy = 0, fz = 0, contacts = 0;
-    if (std::sscanf(last.c_str(), "%lf %lf %lf %lf %lf %lf %lf %lf", &t, &cx, &cy, &cz, &fx, &fy, &fz, &contacts) != 8)
-        throw std::runtime_error(file.string() + ": no record to read the pad's contact from");
-    const double along = -Eigen::Vector3d(fx, fy, fz).dot(direction);
-    std::printf("Pad contact at t = %.6g s: %.0f nodes, force along the load %.9g N (N' = %.9g N, %+.3g %%)\n", t, contacts, along, load,
+    const ParsedTable table = readTable(file);
+    if (table.rows.empty()) throw std::runtime_error(file.string() + ": no record to read the pad's contact from");
+    const auto& last = table.rows.back();
+    const auto at = [&](const char* name) { return last[table.column(name, file)]; };
+    const double along = -Eigen::Vector3d(at("force_x"), at("force_y"), at("force_z")).dot(direction);
+    std::printf("Pad contact at t = %.6g s: %.0f nodes, force along the load %.9g N (N' = %.9g N, %+.3g %%)\n", at("time"), at("contacts"), along, load,
                 100 * (along / load - 1));
     if (std::abs(along / load - 1) > 0.02)
         std::printf("Warning: the pad's contact carries %.3g %% of N': the probe is not at rest, or the pad slid off the tip; S_a uses N'\n",
@@ -329,7 +339,7 @@ void reportPadContact(const fs::path& probe, const core::TimeDirectory& start, c
 int main(int argc, char* argv[])
 {
     const core::AppInfo info{"bendingStiffness",
-                             "Bending stiffness S_a = N' z' / (phi_max - phi') (Eq. 6): runs a tip-load probe through demFemSolver from an actuated time.",
+                             "Bending stiffness S_a = N' z' / (phi_max - phi') (Eq. 6): runs a probe (a tip load, or a pad pressed on the tip) through demFemSolver from an actuated time.",
                              {{"load", "N", "tip load magnitude N' (overrides bendingStiffnessDict's load)"},
                               {"direction", "(x y z)", "tip load direction (overrides bendingStiffnessDict; default: oppose the bending)"},
                               {"solver", "PATH", "demFemSolver executable (default: next to this one, else on PATH)"},
@@ -379,7 +389,7 @@ int main(int argc, char* argv[])
         const fs::path preparing = directory / ".probe.preparing";
         fs::remove_all(preparing);
         std::optional<PadPose> pad;
-        if (settings.byObject) pad = placePad(mesh, startState.position, direction, settings.pad);
+        if (settings.byObject) pad = placePad(mesh, startState.position, direction, settings.pad, theCase.system("bendingStiffnessDict"));
         try {
             prepareProbe(theCase, preparing, start, force, settings, pad);
         } catch (...) {
@@ -408,7 +418,7 @@ int main(int argc, char* argv[])
         for (const auto& t : probeCase.times())
             if (t.value >= start.value - 1e-12 && fs::exists(probeCase.time(t.name) / "membrane")) probeTimes.push_back(t);
         if (probeTimes.size() < 2) throw std::runtime_error("the probe wrote no time directory after " + start.name + "; see " + log.string());
-        ResultTable table({"bendingStiffness: load-deflection curve of the tip-load probe from time " + start.name + " (docs/postProcessing.md)",
+        ResultTable table({"bendingStiffness: load-deflection curve of the " + std::string(pad ? "pad" : "tip-load") + " probe from time " + start.name + " (docs/postProcessing.md)",
                            "load = N' clamp((t - t0)/rampTime, 0, 1), force direction " + vectorText(direction),
                            "delta = tip face centre displacement from constant/membrane.msh; phi_max unsigned as tipDisplacement",
                            "phi = signed tip-segment angle, positive in the bending sense the load turns back; z' = z_fixed - z_tip"},

@@ -224,9 +224,9 @@ TEST(BendingStiffness, CantileverAgainstBeamTheory)
 // 0.03 N along +x. At rest the contact's resultant passes through the pad's centre, 5.5 mm above
 // the tip face: the beam carries N' at a = L - 5.5 mm, with no load beyond it, so the tip section
 // turns by psi(a) = N' / E (int_0^c (a - s) / I_solid ds + int_c^a (a - s) / I_hollow ds) and the
-// last segment adds no shear angle. Eq. 6 with z' = L (the tip's height, as the paper's): S_a =
-// N' L / psi(a), 5.2 % above the tip load's. Measured: -0.99 % (the tip load's test: -0.50 %); the
-// contact carries N' to within the printed percentage.
+// last segment adds no shear angle. Eq. 6 with the load's moment arm z' = a (the pad centre's
+// height, which the utility reads from the pad's last record): S_a = N' a / psi(a), 2.9 % above
+// the tip load's. The contact carries N' to within the printed percentage.
 TEST(BendingStiffness, CantileverPressedByAPadAgainstBeamTheory)
 {
     const Beam beam;
@@ -252,12 +252,15 @@ TEST(BendingStiffness, CantileverPressedByAPadAgainstBeamTheory)
     const double lastChange = std::abs(table.rows[table.rows.size() - 2][col("phi")] - last[col("phi")]);
     EXPECT_LT(lastChange, 0.005 * turn);
     EXPECT_GT(last[col("delta_x")], 0.0) << "the pad pushes along +x";
-    const double measured = load * last[col("zPrime")] / (turn * kPi / 180);
+    // Eq. 6 with the pad's moment arm, z' = L - e (the pad centre's height), as the utility prints it.
+    const auto saLine = run.log.find("S_a = ");
+    ASSERT_NE(saLine, std::string::npos) << run.log;
+    const double measured = std::stod(run.log.substr(saLine + 6));
 
     const double L = beam.L, c = beam.t1, Is = beam.solidI(), Ih = beam.hollowI();
     const double a = L - (0.5 * 0.013 - 0.001);
     const double psi = load / E * ((a * c - c * c / 2) / Is + (a - c) * (a - c) / (2 * Ih));
-    const double reference = load * L / psi;
+    const double reference = load * a / psi;
     std::printf("S_a by the pad %.6g N m/rad, beam theory with the load at the pad's centre %.6g (%+.2f%%)\n", measured, reference,
                 100 * (measured / reference - 1));
     EXPECT_NEAR(measured / reference, 1.0, 0.03);

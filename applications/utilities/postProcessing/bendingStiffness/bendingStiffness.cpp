@@ -106,7 +106,12 @@ std::string number(double v)
     return text;
 }
 
-std::string vectorText(const Eigen::Vector3d& v) { return "(" + number(v.x()) + " " + number(v.y()) + " " + number(v.z()) + ")"; }
+std::string vectorText(const Eigen::Vector3d& v)
+{
+    char text[96];
+    std::snprintf(text, sizeof text, "(%.17g %.17g %.17g)", v.x(), v.y(), v.z());
+    return text;
+}
 
 Eigen::Vector3d parseDirection(const std::string& text, const core::SourceLocation& where)
 {
@@ -319,7 +324,8 @@ int runSolver(const std::string& solver, const fs::path& probe, const fs::path& 
 
 // The contact's force on the finger along the load at the probe's last record
 // (postProcessing/demFemSolver/<t>/objectForce.dat: the membrane's force on the object, so minus it).
-void reportPadContact(const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& direction, double load)
+// Returns the pad centre's z there.
+double padContact(const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& direction, double load)
 {
     const fs::path file = probe / "postProcessing" / "demFemSolver" / start.name / "objectForce.dat";
     const ParsedTable table = readTable(file);
@@ -327,11 +333,12 @@ void reportPadContact(const fs::path& probe, const core::TimeDirectory& start, c
     const auto& last = table.rows.back();
     const auto at = [&](const char* name) { return last[table.column(name, file)]; };
     const double along = -Eigen::Vector3d(at("force_x"), at("force_y"), at("force_z")).dot(direction);
-    std::printf("Pad contact at t = %.6g s: %.0f nodes, force along the load %.9g N (N' = %.9g N, %+.3g %%)\n", at("time"), at("contacts"), along, load,
-                100 * (along / load - 1));
+    std::printf("Pad contact at t = %.6g s: %.0f nodes (%.0f sticking), force along the load %.9g N (N' = %.9g N, %+.3g %%), centre (%.6g %.6g %.6g) m\n",
+                at("time"), at("contacts"), at("sticking"), along, load, 100 * (along / load - 1), at("centre_x"), at("centre_y"), at("centre_z"));
     if (std::abs(along / load - 1) > 0.02)
         std::printf("Warning: the pad's contact carries %.3g %% of N': the probe is not at rest, or the pad slid off the tip; S_a uses N'\n",
                     100 * along / load);
+    return at("centre_z");
 }
 
 } // namespace
@@ -440,16 +447,19 @@ int main(int argc, char* argv[])
             throw std::runtime_error("the probe stopped at t = " + probeTimes.back().name + " s, before the end of the hold; see " + log.string());
         // The curve is kept also when Eq. 6 has no answer (a load that did not turn the tip back).
         table.write(directory / files[0]);
-        const double stiffness = bendingStiffness(settings.load, last.tipHeight, before.phiTip * kDegree, last.phiTip * kDegree);
+        // z' is the load's moment arm about the fixed end: the tip's height for the tip load; for the
+        // pad, the height of its centre, through which its contact's resultant passes at rest.
+        const double padCentreZ = pad ? padContact(probe, start, direction, settings.load) : 0.0;
+        const double arm = pad ? bending.fixedEndZ() - padCentreZ : last.tipHeight;
+        const double stiffness = bendingStiffness(settings.load, arm, before.phiTip * kDegree, last.phiTip * kDegree);
         const double turn = before.phiTip - last.phiTip, lastChange = previous.phiTip - last.phiTip;
 
         std::printf("\nBefore the load (time %s): phi = %.9g deg, phi_max = %.9g deg\n", start.name.c_str(), before.phiTip, before.phiMax);
-        std::printf("After the load (time %s): phi' = %.9g deg, z' = %.9g m, delta_x = %.9g m\n", probeTimes.back().name.c_str(), last.phiTip,
+        std::printf("After the load (time %s): phi' = %.9g deg, tip height %.9g m, delta_x = %.9g m\n", probeTimes.back().name.c_str(), last.phiTip,
                     last.tipHeight, last.displacement.x());
         std::printf("Convergence: the tip angle changed by %.3g%% of the turn over the last write interval\n", 100 * std::abs(lastChange) / turn);
-        std::printf("N' = %.9g N\nz' = %.9g m\nphi_max - phi' = %.9g deg\nS_a = %.9g N m/rad\nS_a = %.9g N m/deg\n", settings.load, last.tipHeight, turn,
-                    stiffness, stiffness * kDegree);
-        if (pad) reportPadContact(probe, start, direction, settings.load);
+        std::printf("N' = %.9g N\nz' = %.9g m (%s)\nphi_max - phi' = %.9g deg\nS_a = %.9g N m/rad\nS_a = %.9g N m/deg\n", settings.load, arm,
+                    pad ? "the pad centre's height below the fixed end" : "the tip's height below the fixed end", turn, stiffness, stiffness * kDegree);
         std::printf("\nWrote %s\n", (directory / files[0]).string().c_str());
         return 0;
     });

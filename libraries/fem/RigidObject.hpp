@@ -83,6 +83,9 @@ struct RigidObject {
     void advance(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double dtAverage, double dt, double time = 0);
     // Whether contact forces move the object at time t (free and released).
     [[nodiscard]] bool movesFreely(double t) const { return motion == ObjectMotion::free && t >= releaseTime; }
+    // Whether nothing can have moved it before t: free and held until t or later, or prescribed
+    // to start at t or later.
+    [[nodiscard]] bool restsUntil(double t) const { return motion == ObjectMotion::free ? releaseTime >= t : prescribed.startTime >= t; }
     [[nodiscard]] Eigen::Vector3d momentum() const { return mass * state.velocity; }
     // Angular momentum about the world origin.
     [[nodiscard]] Eigen::Vector3d angularMomentum() const;

@@ -60,14 +60,19 @@ Eigen::Vector3d TipMeasurement::tipCentre(const mesh::NodeCoordinates& positions
     return sum / static_cast<double>(tipNodes_.size());
 }
 
-TipKinematics TipMeasurement::measure(const mesh::NodeCoordinates& positions) const
+Eigen::Matrix3d TipMeasurement::tipRotation(const mesh::NodeCoordinates& positions) const
 {
-    const auto angles = segmentAngles(referenceAxis_, axis_.points(positions));
     std::vector<Eigen::Vector3d> tipPoints;
     tipPoints.reserve(tipNodes_.size());
     for (const std::int32_t node : tipNodes_) tipPoints.push_back(positions[static_cast<std::size_t>(node)]);
+    return bestFitRotation(referenceTipPoints_, tipPoints);
+}
+
+TipKinematics TipMeasurement::measure(const mesh::NodeCoordinates& positions) const
+{
+    const auto angles = segmentAngles(referenceAxis_, axis_.points(positions));
     const Eigen::Vector3d tipDirection = referenceAxis_.back() - referenceAxis_[referenceAxis_.size() - 2];
-    const double board = angleDegrees(tipDirection, bestFitRotation(referenceTipPoints_, tipPoints) * tipDirection);
+    const double board = angleDegrees(tipDirection, tipRotation(positions) * tipDirection);
     return {tipCentre(positions) - referenceTip_, *std::max_element(angles.begin(), angles.end()), angles.back(), board};
 }
 

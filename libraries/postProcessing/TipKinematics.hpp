@@ -50,6 +50,9 @@ public:
 
     TipKinematics measure(const mesh::NodeCoordinates& positions) const;
     Eigen::Vector3d tipCentre(const mesh::NodeCoordinates& positions) const;
+    Eigen::Vector3d referenceTipCentre() const { return referenceTip_; }
+    // The tip face's best-fit rotation from the reference (the end board's, Kabsch).
+    Eigen::Matrix3d tipRotation(const mesh::NodeCoordinates& positions) const;
     const FingerAxis& axis() const { return axis_; }
     const std::vector<Eigen::Vector3d>& referenceAxis() const { return referenceAxis_; }
 

@@ -41,8 +41,7 @@ void restoreRestart(coupling::CoupledSolver& solver, const std::filesystem::path
     // Any other object without its state is a restart that lost it, and is refused.
     if (const fem::RigidObject* object = solver.object()) {
         const double t = solver.time() - 1e-9 * std::max(1.0, solver.time());   // the time directory's name, to rounding
-        const bool stillAtRest = object->motion == fem::ObjectMotion::free ? object->releaseTime >= t : object->prescribed.startTime >= t;
-        if (std::filesystem::exists(dir / "object.state") || !stillAtRest) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
+        if (std::filesystem::exists(dir / "object.state") || !object->restsUntil(t)) solver.restoreObject(coupling::readObjectState(dir / "object.state"));
         else std::printf("Object: none in %s (no object.state), held until then: it enters the run here at constant/objectProperties' pose\n", name.c_str());
     }
     const auto state = core::Dictionary::readFile(dir / "solverState");

@@ -29,11 +29,11 @@
 //                                       // up the side the load pushes), its contact, its density
 //
 //     With `probe object` the probe case has no tipLoad but a constant/objectProperties: the pad,
-//     placed 0.05 mm off the side face at the tip and turned with the end board (the tip face's
-//     best-fit rotation), free, without gravity, released at <t> and pushed by N' along the load's
-//     direction, ramped as the tip load (the paper's "contact with an object"). At rest the
-//     contact carries N' through the pad's centre: the report prints the contact's force along the
-//     load beside N' and the pad centre's height above the tip.
+//     placed 0.05 mm off the side's outermost node over its height and turned with the end board
+//     (the tip face's best-fit rotation), free, without gravity, released at <t> and pushed by N'
+//     along the load's direction, ramped as the tip load (the paper's "contact with an object").
+//     At rest the contact carries N' through the pad's centre, so z' is that centre's height; the
+//     report prints the contact's force along the load beside N'.
 //
 // Usage
 //     bendingStiffness [-case DIR] [-time T | -latestTime] [-load N] [-direction '(x y z)']
@@ -153,6 +153,9 @@ ProbeSettings readSettings(const core::Case& theCase, const core::ArgList& args)
         }
     }
     s.byObject = dict.getChoiceOrDefault("probe", kProbes, "tipLoad") == "object";
+    if (s.byObject && fs::exists(theCase.constant("objectProperties")))
+        throw core::InputError({theCase.constant("objectProperties").string(), 0}, "",
+                               "the case has an object already: probe object needs the finger alone (use probe tipLoad)");
     if (dict.found("pad")) {
         if (!s.byObject) throw dict.error("pad", "is read with 'probe object' only (the probe is tipLoad)");
         const auto& p = dict.subDict("pad");
@@ -181,19 +184,9 @@ struct PadPose {
 PadPose placePad(const mesh::HexMesh& mesh, const mesh::NodeCoordinates& now, const Eigen::Vector3d& direction, const ProbeSettings::Pad& pad,
                  const fs::path& dictFile)
 {
-    const auto tip = mesh.nodesOf("tip");
-    std::vector<Eigen::Vector3d> reference, current;
-    for (const auto n : tip) {
-        const auto k = static_cast<std::size_t>(n);
-        reference.emplace_back(mesh.nodes.x[k], mesh.nodes.y[k], mesh.nodes.z[k]);
-        current.emplace_back(now.x[k], now.y[k], now.z[k]);
-    }
-    Eigen::Vector3d referenceCentre = Eigen::Vector3d::Zero(), currentCentre = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < reference.size(); ++i) {
-        referenceCentre += reference[i] / double(reference.size());
-        currentCentre += current[i] / double(current.size());
-    }
-    const Eigen::Matrix3d rotation = bestFitRotation(reference, current);
+    const TipMeasurement tip(mesh);
+    const Eigen::Vector3d referenceCentre = tip.referenceTipCentre(), currentCentre = tip.tipCentre(now);
+    const Eigen::Matrix3d rotation = tip.tipRotation(now);
     // The load's direction in the tip frame decides the side: pushing towards +x the pad sits on
     // the -x side. A tip turned 45 deg or more from the load would let the pad slide off.
     const double along = (rotation.transpose() * direction).x();
@@ -206,7 +199,7 @@ PadPose placePad(const mesh::HexMesh& mesh, const mesh::NodeCoordinates& now, co
     double side = -std::numeric_limits<double>::infinity();   // outermost node along `sense` over the band
     const auto [yMin, yMax] = std::minmax_element(mesh.nodes.y.begin(), mesh.nodes.y.end());
     for (std::size_t k = 0; k < mesh.nodes.x.size(); ++k) {
-        const Eigen::Vector3d q = rotation.transpose() * (Eigen::Vector3d(now.x[k], now.y[k], now.z[k]) - currentCentre) + referenceCentre;
+        const Eigen::Vector3d q = rotation.transpose() * (now[k] - currentCentre) + referenceCentre;
         if (q.z() >= bottom && q.z() <= top) side = std::max(side, sense * q.x());
     }
     const double x = sense * (side + kPadGap + 0.5 * pad.thickness);
@@ -264,9 +257,6 @@ void prepareProbe(const core::Case& theCase, const fs::path& probe, const core::
     auto actuation = core::Dictionary::readFile(probeCase.constant("actuationProperties"));
     if (actuation.remove("tipLoad")) std::printf("Note: the case's tipLoad is %s in the probe case\n", pad ? "removed" : "replaced by the probe's");
     if (pad) {
-        if (fs::exists(probeCase.constant("objectProperties")))
-            throw core::InputError({theCase.constant("objectProperties").string(), 0}, "",
-                                   "the case has an object already: probe object needs the finger alone (use probe tipLoad)");
         writePadObject(probeCase.constant("objectProperties"), *pad, force, start, s);
     } else {
         auto& tip = actuation.setSubDict("tipLoad");

@@ -63,6 +63,7 @@ ControlSettings readControl(const Dictionary& d, const core::Messages& out)
         s.membraneDamping = q.getOrDefault<double>("membraneDamping", 0.0);
         s.particleDamping = q.getOrDefault<double>("particleDamping", 0.0);
         s.kineticDamping = q.getOrDefault<bool>("kineticDamping", false);
+        s.adaptiveDamping = q.getOrDefault<bool>("adaptiveDamping", false);
         if (s.membraneMassScaling < 1) throw q.error("membraneMassScaling", "expected a factor >= 1 (mass is only ever added)");
         if (s.membraneDamping < 0) throw q.error("membraneDamping", "expected a rate >= 0 (1/s)");
         if (s.particleDamping < 0) throw q.error("particleDamping", "expected a rate >= 0 (1/s)");

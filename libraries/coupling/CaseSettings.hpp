@@ -61,6 +61,7 @@ struct QuasiStaticSettings {
     double membraneDamping = 0.0;            // mass-proportional, 1/s
     double particleDamping = 0.0;            // global viscous drag on particle velocities, 1/s
     bool kineticDamping = false;             // membrane dynamic relaxation (stop at kinetic-energy peaks)
+    bool adaptiveDamping = false;            // membrane damping + 2 omega of its current mode (Underwood)
 };
 
 struct FailureLimits {

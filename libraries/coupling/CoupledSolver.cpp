@@ -67,6 +67,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
                                                                          : fem::SolverOptions::SelectiveMassMethod::reciprocal;
     options.reciprocalSmoothingPasses = q.reciprocalSmoothingPasses;
     options.kineticDamping = q.kineticDamping;
+    options.adaptiveDamping = q.adaptiveDamping;
     options.energyBalanceTolerance = settings_.control.limits.energyBalanceTolerance;
     options.threads = 0;
     fem_ = std::make_unique<fem::ExplicitSolver>(mesh_, settings_.membrane.material, options);

@@ -22,7 +22,7 @@ constexpr double kTolerance = 5e-5;   // the default of controlDict equilibrium/
 // The plate (L = 50 mm, h = 2.5 mm, E = 10 MPa) clamped at x = 0, a 4 mm tungsten sphere near its
 // free end, gravity on; membraneDamping in 1/s (about 140 is critical for the loaded first mode,
 // omega ~ 70 rad/s).
-coupling::CoupledSolver sphereOnCantilever(double membraneDamping)
+coupling::CoupledSolver sphereOnCantilever(double membraneDamping, bool adaptiveDamping = false)
 {
     const double L = 0.05, h = 0.0025, b = 0.01;
     const auto plate = mesh::boxMesh({0.0, -0.5 * b, 0.0}, {L, b, h}, {40, 1, 2});
@@ -30,6 +30,7 @@ coupling::CoupledSolver sphereOnCantilever(double membraneDamping)
     s.boundary = {"xmin", "", {"zmax"}};
     s.control.gravity = {0, 0, -9.81};
     s.control.quasiStatic.membraneDamping = membraneDamping;
+    s.control.quasiStatic.adaptiveDamping = adaptiveDamping;
     s.control.quasiStatic.particleDamping = 140;
     dem::ParticleData particles;
     particles.addSphere({0.045, 0.0, h + 0.002 + 1e-7}, 0.002, 0, dem::MaterialTable{{"tungsten", 19300, 2.91e9, 0.38}}, 1);
@@ -93,3 +94,19 @@ TEST(Equilibrium, AnOverdampedCreepIsNotEquilibriumThoughItsKineticEnergyIsSmall
     EXPECT_GT(creep, 1e-5);
 }
 
+
+// quasiStatic/adaptiveDamping on an undamped plate: the membrane's damping becomes 2 omega of the
+// mode it moves in (Underwood's Rayleigh quotient of its own forces), which relaxes the plate to
+// equilibrium as the hand-chosen critical 140 1/s does; without it the plate still rings at 0.5 s.
+// (In the coupled finger it overdamps: docs/accuracyVsSpeed.md, "Long fingers: ramp and hold".)
+TEST(Equilibrium, AdaptiveDampingRelaxesAnUndampedPlate)
+{
+    auto undamped = sphereOnCantilever(0);
+    const auto ringing = lookBetween(undamped, 0.49, 0.5);
+    auto adaptive = sphereOnCantilever(0, true);
+    const auto relaxed = lookBetween(adaptive, 0.49, 0.5);
+    std::printf("t = 0.5 s, membraneDamping 0: residual membrane %.3g, particle %.3g; with adaptiveDamping: %.3g, %.3g\n",
+                ringing.membraneResidual, ringing.particleResidual, relaxed.membraneResidual, relaxed.particleResidual);
+    EXPECT_FALSE(ringing.inEquilibrium(kTolerance));   // measured: 9.8e-5 and 1.3e-3
+    EXPECT_TRUE(relaxed.inEquilibrium(kTolerance));    // measured: 8.8e-7 and 1.6e-5
+}

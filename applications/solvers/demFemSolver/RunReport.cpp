@@ -80,7 +80,7 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                     midRamp ? "the run ended during the actuation ramp"
                             : (holdsForEquilibrium(settings) ? "equilibrium/maxHoldTime ran out first" : "the finger is still moving"),
                     midRamp ? "run to the end of the actuation (endTime >= actuationTime)"
-                            : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp it closer to critical (quasiStatic/membraneDamping)");
+                            : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp its first mode closer to critical (quasiStatic/membraneDamping and particleDamping together: docs/model.md)");
         // A quarter of the checks: one negative product can be a reversal of slow motion.
         const auto& ringing = loop.ringingInHold();
         if (ringing.checks > 0 && 4 * ringing.negativeKinetic >= ringing.checks)

@@ -94,11 +94,10 @@ TEST(Equilibrium, AnOverdampedCreepIsNotEquilibriumThoughItsKineticEnergyIsSmall
     EXPECT_GT(creep, 1e-5);
 }
 
-
 // quasiStatic/adaptiveDamping on an undamped plate: the membrane's damping becomes 2 omega of the
 // mode it moves in (Underwood's Rayleigh quotient of its own forces), which relaxes the plate to
 // equilibrium as the hand-chosen critical 140 1/s does; without it the plate still rings at 0.5 s.
-// (In the coupled finger it overdamps: docs/accuracyVsSpeed.md, "Long fingers: ramp and hold".)
+// (In the filled finger it overdamps: docs/accuracyVsSpeed.md, "Long fingers".)
 TEST(Equilibrium, AdaptiveDampingRelaxesAnUndampedPlate)
 {
     auto undamped = sphereOnCantilever(0);

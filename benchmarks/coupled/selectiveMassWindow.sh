@@ -3,18 +3,19 @@
 # a fixed window of the 288 mm finger (the paper's reading, study resolution: 4 mm elements,
 # 980 + 980 particles, its quasi-static ramp of 1.497 s) run with
 #   lumped:     the lumped mass, 10 DEM sub-steps per FEM step (the method before issue 23), and
-#   reciprocal: quasiStatic { selectiveMassScaling F; reciprocalSmoothingPasses P; } with
-#               timeStep { subCycles auto; } (the tutorials' default),
+#   reciprocal: quasiStatic { selectiveMassScaling F; reciprocalSmoothingPasses P;
+#               selectiveMassBesideConstraints B; } with timeStep { subCycles auto; } (the
+#               tutorials' default with B lumped),
 # alternately in pairs (the host's speed drifts: only pairs run back to back compare).
 # Prints per run the FEM and DEM steps and the CPU seconds, per pair the ratios lumped/reciprocal,
 # and the tip's z displacement at the window's end of both (the same motion, not the answer:
 # the answer is the full runs', docs/accuracyVsSpeed.md).
 #
-#   benchmarks/coupled/selectiveMassWindow.sh [WINDOW_S [ROUNDS [F [P]]]]   (defaults 0.1 2 7 8)
+#   benchmarks/coupled/selectiveMassWindow.sh [WINDOW_S [ROUNDS [F [P [B]]]]]   (defaults 0.1 2 7 8 lumped)
 #
 # Needs the built applications (./Allwmake; . etc/bashrc). One OpenMP thread per run.
 set -u
-window=${1:-0.1} rounds=${2:-2} factor=${3:-7} passes=${4:-8}
+window=${1:-0.1} rounds=${2:-2} factor=${3:-7} passes=${4:-8} beside=${5:-lumped}
 . "${SOFTGRAIN_ETC:?source etc/bashrc first}/RunFunctions"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -39,6 +40,7 @@ variant() { # NAME -> a copy of the case with the method's settings
     if [ "$1" = reciprocal ]; then
         (cd "$work/$1" && setEntry system/controlDict quasiStatic/selectiveMassScaling "$factor" &&
             setEntry system/controlDict quasiStatic/reciprocalSmoothingPasses "$passes" &&
+            setEntry system/controlDict quasiStatic/selectiveMassBesideConstraints "$beside" &&
             setEntry system/controlDict timeStep/subCycles auto)
     else
         (cd "$work/$1" && setEntry system/controlDict quasiStatic/selectiveMassScaling 1 && setEntry system/controlDict timeStep/subCycles 10)
@@ -52,7 +54,7 @@ runOnce() { # NAME -> "cpu femSteps demSteps tipZ"
     awk -v cpu="$(cat "$work/$1/cpu.txt")" '/^End: t = / { fem = $7; dem = $10 } END { printf "%s %s %s", cpu, fem, dem }' "$work/$1/log.demFemSolver"
     echo " $(awk '$1 == "delta_z" { print $3 }' "$work/$1/log.tipDisplacement")"
 }
-echo "288 mm finger, window 0 to $window s of a 1.497 s ramp; reciprocal: selectiveMassScaling $factor, $passes smoothing passes"
+echo "288 mm finger, window 0 to $window s of a 1.497 s ramp; reciprocal: selectiveMassScaling $factor, $passes smoothing passes, beside the constraints $beside"
 cpuRatios= stepRatios=
 for r in $(seq 1 "$rounds"); do
     read -r cpuL femL demL zL <<< "$(runOnce lumped)" || exit 1

@@ -66,6 +66,7 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.selectiveMassMethod = q.selectiveMassMethod == "consistent" ? fem::SolverOptions::SelectiveMassMethod::consistent
                                                                          : fem::SolverOptions::SelectiveMassMethod::reciprocal;
     options.reciprocalSmoothingPasses = q.reciprocalSmoothingPasses;
+    options.reciprocalMeansOverWholeElement = q.selectiveMassBesideConstraints == "scaled";
     options.kineticDamping = q.kineticDamping;
     options.adaptiveDamping = q.adaptiveDamping;
     options.energyBalanceTolerance = settings_.control.limits.energyBalanceTolerance;

@@ -148,7 +148,8 @@ const ReciprocalMass* ExplicitSolver::reciprocalMass() const
 {
     if (selectiveBeta_.empty() || options_.selectiveMassMethod != SolverOptions::SelectiveMassMethod::reciprocal) return nullptr;
     if (!reciprocalMass_)
-        reciprocalMass_.emplace(mesh_.hexes, elementShare_, selectiveBeta_.front(), options_.reciprocalSmoothingPasses, mass_, freeComponents());
+        reciprocalMass_.emplace(mesh_.hexes, elementShare_, selectiveBeta_.front(), options_.reciprocalSmoothingPasses, mass_, freeComponents(),
+                                options_.reciprocalMeansOverWholeElement);
     return &*reciprocalMass_;
 }
 

@@ -52,6 +52,14 @@ struct SolverOptions {
     double selectiveMassScaling = 1.0;
     enum class SelectiveMassMethod { reciprocal, consistent } selectiveMassMethod = SelectiveMassMethod::reciprocal;
     int reciprocalSmoothingPasses = 4;
+    // The reciprocal mass's element means beside held and rigid-body-tied nodes. false: over the
+    // element's free mass, so that the free nodes beside them translate with their lumped mass (a
+    // rigid translation with a tied body is exact). true: over the whole element's mass, the held
+    // and tied nodes counting as still, so that the free nodes' motion against them is slowed as
+    // the element deformation it is; a thinned cell between a free layer and a clamp or a rigid
+    // board then no longer sets the step. Its cost: the free nodes within the smoothing passes'
+    // reach of a tied body carry more than their lumped mass when they move with it.
+    bool reciprocalMeansOverWholeElement = false;
     double massDamping = 0.0;                // alpha [1/s]: damping force -alpha m v
     bool kineticDamping = false;             // dynamic relaxation: zero velocities at kinetic-energy peaks
     // Dynamic relaxation by adaptive critical damping (Underwood 1983): mass damping 2 omega with

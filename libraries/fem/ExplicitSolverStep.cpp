@@ -508,6 +508,7 @@ std::uint64_t ExplicitSolver::modelFingerprint() const
     add(mass_.data(), mass_.size() * sizeof(double));
     add(selectiveBeta_.data(), selectiveBeta_.size() * sizeof(double));
     for (const int v : {static_cast<int>(options_.selectiveMassMethod), options_.reciprocalSmoothingPasses}) add(&v, sizeof v);
+    if (options_.reciprocalMeansOverWholeElement) add("whole-element means", 19);   // (absent: the fingerprints of earlier states hold)
     add(constrained_.data(), constrained_.size());
     add(bodyOfNode_.data(), bodyOfNode_.size() * sizeof(std::int32_t));
     for (const double v : {moduli_.young, moduli_.poisson, moduli_.shear, moduli_.bulk, options_.hourglass.coefficient}) add(&v, sizeof v);

@@ -9,7 +9,7 @@
 namespace softgrain::fem {
 
 ReciprocalMass::ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std::array<double, 8>> elementShares, double beta,
-                               int smoothingPasses, std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents)
+                               int smoothingPasses, std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents, bool meansOverWholeElement)
     : hexes_(hexes.begin(), hexes.end()), share_(std::move(elementShares)), lumped_(lumpedMass.begin(), lumpedMass.end()),
       free_(std::move(freeComponents)), adjacency_(hexes, lumpedMass.size()), beta_(beta), passes_(smoothingPasses)
 {
@@ -20,10 +20,13 @@ ReciprocalMass::ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std
     freeMassInverse_.resize(nElements);
     for (std::size_t e = 0; e < nElements; ++e)
         for (int c = 0; c < 3; ++c) {
-            double freeMass = 0;
-            for (int a = 0; a < 8; ++a)
+            double freeMass = 0, wholeMass = 0;
+            for (int a = 0; a < 8; ++a) {
+                wholeMass += share_[e][a];
                 if ((free_[hexes_[e][a]] >> c) & 1u) freeMass += share_[e][a];
-            freeMassInverse_[e][c] = freeMass > 0 ? 1.0 / freeMass : 0.0;
+            }
+            // (An element with no free mass has no mean: 0 either way.)
+            freeMassInverse_[e][c] = freeMass > 0 ? 1.0 / (meansOverWholeElement ? wholeMass : freeMass) : 0.0;
         }
 }
 
@@ -98,7 +101,8 @@ void ReciprocalMass::smooth(const NodalVectors& in, NodalVectors& out, int threa
 {
     const std::size_t nElements = hexes_.size(), nNodes = lumped_.size();
     if (mean_.size() != nElements) mean_ = NodalVectors(nElements);
-    // Each element's mean over its free mass, then each node's mass-weighted mean of those.
+    // Each element's mean of its free nodes (over its free or its whole mass), then each node's
+    // mass-weighted mean of those.
 #pragma omp parallel for schedule(static) num_threads(threads) if (nElements >= 4096)
     for (std::int64_t e = 0; e < std::int64_t(nElements); ++e) {
         double sx = 0, sy = 0, sz = 0;

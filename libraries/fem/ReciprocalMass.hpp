@@ -17,8 +17,14 @@
 // mass (SelectiveMass.hpp) costs a conjugate-gradient solve of 30 to 50 such products.
 //
 // As there, only free components take part: prescribed components and nodes tied to a rigid body
-// keep their lumped inverse mass and are left out of the element means (the means are over an
-// element's free mass, so that T 1 = 1 on the free nodes).
+// keep their lumped inverse mass. By default they are left out of the element means, which are
+// over an element's free mass, so that T 1 = 1 on the free nodes; but then a free layer moving
+// against a clamp or a rigid board looks like a translation to T and keeps its lumped inverse
+// mass, and a thinned cell between them sets the step. With meansOverWholeElement the means are
+// over the element's whole mass (m_e as above), the held and tied nodes counting as still: a free
+// layer moving against them is an element deformation and slowed. H stays symmetric and at least
+// D^-1 / (1 + beta), but T 1 < 1 beside them: beside a clamp nothing translates, beside a board
+// the free nodes carry more than their lumped mass when they move with it (docs/model.md).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -33,7 +39,7 @@ namespace softgrain::fem {
 class ReciprocalMass {
 public:
     ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std::array<double, 8>> elementShares, double beta, int smoothingPasses,
-                   std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents);
+                   std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents, bool meansOverWholeElement = false);
 
     // a = H f.
     void accelerations(const NodalVectors& force, NodalVectors& acceleration, int threads) const;
@@ -54,7 +60,7 @@ private:
 
     std::vector<mesh::Hex> hexes_;
     std::vector<std::array<double, 8>> share_;
-    std::vector<std::array<double, 3>> freeMassInverse_;   // per element and component: 1 / its free mass (0: none)
+    std::vector<std::array<double, 3>> freeMassInverse_;   // per element and component: 1 / the mass its mean is over (0: no free mass)
     double pointLoadInverseMass(std::size_t node, int component) const;   // the bound on H_ii
     std::vector<double> lumped_;
     mutable std::vector<double> pointLoadMass_;

@@ -218,6 +218,95 @@ ExplicitSolver suddenlyLoadedBeam(double factor, Method method)
     return solver;
 }
 
+// The reciprocal mass's means over the whole element (SolverOptions::reciprocalMeansOverWholeElement)
+// on a beam whose second and second-last columns of cells are thinned to a fifth, clamped at one
+// end and its other end tied to a light rigid board (the finger's clamp and end board). Over the
+// free mass, the free layers beside the clamp and the board move against them as free
+// translations, only partly slowed, and set the step once the thin cells are slowed; over the
+// whole element they are slowed as the deformation of the cells beside them they are.
+// References: the bound sqrt(1 + beta) = 4, and the central-difference limit (stable at 0.9 of
+// the calibrated step under a sudden load, stopped at 1.2 of it). Measured: gains over the lumped
+// step of 1.40 over the free mass and 2.46 over the whole element; the worst balance error at 0.9
+// of it 2.3e-4. The cost, measured on the beam with its board and no clamp: a uniform velocity's
+// momentum on the free nodes exceeds their lumped one by 5.3 times the mass of the board-side
+// column's free nodes (a translation with the board is no longer free of added mass; over the free
+// mass it is, to round-off).
+ExplicitSolver thinColumnBeam(double factor, bool wholeElement, bool clamped)
+{
+    mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, {8, 3, 2});
+    for (double& x : beam.nodes.x) {
+        if (std::abs(x - 0.02) < 1e-9) x = 0.012;
+        else if (std::abs(x - 0.06) < 1e-9) x = 0.068;
+    }
+    SolverOptions options = scaledOptions(factor, Method::reciprocal);
+    options.reciprocalMeansOverWholeElement = wholeElement;
+    ExplicitSolver solver(beam, NeoHookean::fromYoungAndPoisson(1e6, 0.48), options);
+    if (clamped) solver.fixNodes(beam.nodesOf("xmin"));
+    solver.tieRigidBody(beam.nodesOf("xmax"), RigidBodyProperties::box(1000, {0.002, 0.03, 0.02}, {0.081, 0.015, 0.01}));
+    solver.addSurfaceTraction("ymax", {100, -600, 300});
+    return solver;
+}
+
+TEST(ReciprocalMass, WholeElementMeansSlowTheLayersBesideAClampAndABoard)
+{
+    const double lumped = thinColumnBeam(1, false, true).criticalTimeStep();
+    const double overFree = thinColumnBeam(4, false, true).criticalTimeStep() / lumped;
+    ExplicitSolver solver = thinColumnBeam(4, true, true);
+    const double critical = solver.criticalTimeStep();
+    std::cout << "step gain over the lumped mass: over the free mass " << overFree << ", over the whole element " << critical / lumped << "\n";
+    EXPECT_LT(overFree, 1.6);                 // the layers beside the constraints set the step
+    EXPECT_GT(critical / lumped, 2.2);        // slowed
+    EXPECT_LE(critical / lumped, 4.0 * 1.01);
+    double worst = 0;
+    for (int step = 0; step < 8000; ++step) {
+        ASSERT_NO_THROW(solver.step(0.9 * critical)) << "at step " << step;
+        worst = std::max(worst, solver.energy().relativeBalanceError());
+    }
+    std::cout << "  at 0.9 of it: worst balance error " << worst << "\n";
+    EXPECT_LT(worst, 0.01);
+    ExplicitSolver tooLarge = thinColumnBeam(4, true, true);
+    EXPECT_THROW(
+        {
+            const double big = 1.2 * tooLarge.criticalTimeStep();
+            for (int step = 0; step < 5000; ++step) tooLarge.step(big);
+        },
+        InstabilityError);
+    // Still symmetric.
+    const ReciprocalMass& h = *solver.reciprocalMass();
+    const std::size_t n = solver.nodalMasses().size();
+    const NodalVectors x = wavy(n, 0.3), y = wavy(n, 1.7);
+    NodalVectors hx, hy;
+    h.accelerations(x, hx, 1);
+    h.accelerations(y, hy, 1);
+    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y)));
+}
+
+TEST(ReciprocalMass, WholeElementMeansAddTranslationalMassBesideABoard)
+{
+    const mesh::HexMesh reference = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, {8, 3, 2});
+    for (const bool wholeElement : {false, true}) {
+        ExplicitSolver solver = thinColumnBeam(4, wholeElement, false);
+        const auto masses = solver.nodalMasses();
+        const std::size_t n = masses.size();
+        NodalVectors uniform(n), momentum;
+        double lumpedMomentum = 0, columnMass = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (std::abs(reference.nodes.x[i] - 0.08) > 1e-9) {   // the board's nodes move with it
+                uniform.set(i, Eigen::Vector3d(1, 0, 0));
+                lumpedMomentum += masses[i];
+                if (std::abs(reference.nodes.x[i] - 0.07) < 1e-9) columnMass += masses[i];
+            }
+        solver.reciprocalMass()->momentum(uniform, momentum, 1);
+        double scaledMomentum = 0;
+        for (std::size_t i = 0; i < n; ++i) scaledMomentum += momentum.x[i];
+        const double excess = (scaledMomentum - lumpedMomentum) / columnMass;
+        std::cout << (wholeElement ? "over the whole element" : "over the free mass") << ": a uniform velocity's momentum exceeds the lumped one by "
+                  << excess << " of the board-side column's free mass\n";
+        if (wholeElement) EXPECT_NEAR(excess, 5.3, 1.0);   // the cost, documented
+        else EXPECT_NEAR(excess, 0.0, 1e-8);   // a translation with the board keeps its lumped momentum
+    }
+}
+
 // Per method, measured (the references of the tolerances): the step gain on the coarse beam
 // (consistent 3.12, reciprocal 2.60 for 4 x the smallest element's step asked: the assembled
 // mesh gains less than the element), the worst balance error at 0.9 of it (0.0068, 0.0013) and
@@ -262,11 +351,15 @@ TEST_P(ScaledMass, RaisesTheCriticalStepAndStaysStableBelowIt)
 
 // Tip deflection of a free cantilever after a half-sine tip pulse: the mean period of its
 // upward zero crossings over three periods.
-double firstBendingPeriod(double factor, Method method)
+double firstBendingPeriod(double factor, Method method, bool wholeElementMeans = false, bool tipBoard = false)
 {
     static const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.2, 0.01, 0.01}, {40, 2, 2});
-    ExplicitSolver solver(beam, StVenantKirchhoff::fromYoungAndPoisson(1e6, 0.3), scaledOptions(factor, method));
+    SolverOptions options = scaledOptions(factor, method);
+    options.reciprocalMeansOverWholeElement = wholeElementMeans;
+    ExplicitSolver solver(beam, StVenantKirchhoff::fromYoungAndPoisson(1e6, 0.3), options);
     solver.fixNodes(beam.nodesOf("xmin"));
+    // A rigid board of a tenth of the beam's mass on its tip (the finger's end board).
+    if (tipBoard) solver.tieRigidBody(beam.nodesOf("xmax"), RigidBodyProperties::box(1000, {0.002, 0.01, 0.01}, {0.201, 0.005, 0.005}));
     const double pulse = 0.3;   // s, about 0.4 of the period: little of the higher modes
     solver.addSurfaceTraction("xmax", {0, -20.0, 0}, [pulse](double t) { return t < pulse ? std::sin(M_PI * t / pulse) : 0.0; });
     const auto tip = beam.nodesOf("xmax");
@@ -293,6 +386,24 @@ TEST_P(ScaledMass, KeepsTheFirstBendingPeriod)
               << "), Euler-Bernoulli " << eulerBernoulli << " s\n";
     EXPECT_NEAR(scaled / lumped, 1.0, c.periodChange);
     EXPECT_NEAR(lumped / eulerBernoulli, 1.0, 0.005);   // measured 0.0016
+}
+
+// The cost of the whole element's means in the dynamics: the clamped beam of the test above with
+// a rigid board of a tenth of its mass on its tip, its first bending period with the reciprocal
+// mass x4 over the free mass and over the whole element, against the lumped mass's. Measured:
+// +0.6 % over the free mass, +9.7 % over the whole element (without the board +0.66 %: the cost is
+// the board's, whose free neighbours carry more than their lumped mass as they move with it). The
+// bracket documents the cost; it is no accuracy claim.
+TEST(ReciprocalMass, WholeElementMeansLengthenTheFirstBendingPeriodWithATipBoard)
+{
+    const double lumped = firstBendingPeriod(1, Method::reciprocal, false, true);
+    const double overFree = firstBendingPeriod(4, Method::reciprocal, false, true);
+    const double overWhole = firstBendingPeriod(4, Method::reciprocal, true, true);
+    std::cout << "first bending period with a tip board: lumped " << lumped << " s, over the free mass " << overFree / lumped - 1
+              << ", over the whole element " << overWhole / lumped - 1 << "\n";
+    EXPECT_NEAR(overFree / lumped, 1.0, 0.01);
+    EXPECT_GT(overWhole / lumped - 1, 0.05);
+    EXPECT_LT(overWhole / lumped - 1, 0.15);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ScaledMass,

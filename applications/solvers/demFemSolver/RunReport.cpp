@@ -31,8 +31,12 @@ void describeRun(const coupling::CaseSettings& settings, const coupling::Coupled
                     q.selectiveMassScaling, 1.0 + consistent->largestBeta());
     if (const fem::ReciprocalMass* reciprocal = solver.fem().reciprocalMass())
         std::printf("Selective mass scaling, reciprocal: the membrane's stable step x%g of its smallest element's, the roughest modes' "
-                    "inverse mass / %.3g, smooth ones and translation unchanged, %d smoothing passes per step (quasiStatic/selectiveMassScaling)\n",
-                    q.selectiveMassScaling, 1.0 + reciprocal->beta(), reciprocal->smoothingPasses());
+                    "inverse mass / %.3g, smooth ones and translation unchanged, %d smoothing passes per step (quasiStatic/selectiveMassScaling)%s\n",
+                    q.selectiveMassScaling, 1.0 + reciprocal->beta(), reciprocal->smoothingPasses(),
+                    q.selectiveMassBesideConstraints == "scaled"
+                        ? "; beside the clamp and the end board too, the free nodes there heavier in a translation with the board "
+                          "(quasiStatic/selectiveMassBesideConstraints scaled)"
+                        : "");
     const double endTime = settings.control.endTime;
     if (solver.time() < endTime) {
         const auto totalCycles = static_cast<long long>(std::ceil((endTime - solver.time()) / steps.fem - 1e-9));   // at the initial steps

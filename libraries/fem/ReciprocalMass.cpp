@@ -17,7 +17,7 @@ ReciprocalMass::ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std
     if (share_.size() != nElements || free_.size() != nNodes)
         throw std::invalid_argument("ReciprocalMass: element shares and free components must match the mesh");
     if (!(beta_ >= 0) || passes_ < 1) throw std::invalid_argument("ReciprocalMass: beta must be >= 0 and the smoothing passes >= 1");
-    freeMassInverse_.resize(nElements);
+    meanWeight_.resize(nElements);
     for (std::size_t e = 0; e < nElements; ++e)
         for (int c = 0; c < 3; ++c) {
             double freeMass = 0, wholeMass = 0;
@@ -26,7 +26,7 @@ ReciprocalMass::ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std
                 if ((free_[hexes_[e][a]] >> c) & 1u) freeMass += share_[e][a];
             }
             // (An element with no free mass has no mean: 0 either way.)
-            freeMassInverse_[e][c] = freeMass > 0 ? 1.0 / (meansOverWholeElement ? wholeMass : freeMass) : 0.0;
+            meanWeight_[e][c] = freeMass > 0 ? 1.0 / (meansOverWholeElement ? wholeMass : freeMass) : 0.0;
         }
 }
 
@@ -50,7 +50,7 @@ double ReciprocalMass::pointLoadInverseMass(std::size_t node, int c) const
                 if (at != in.end() && at->first == n) mean += share_[e][a] * at->second / std::sqrt(lumped_[n]);
             }
             if (mean == 0) continue;
-            mean *= freeMassInverse_[e][c];
+            mean *= meanWeight_[e][c];
             for (int a = 0; a < 8; ++a) {
                 const auto n = hexes_[e][a];
                 if ((free_[n] >> c) & 1u) out.emplace_back(n, share_[e][a] * mean / std::sqrt(lumped_[n]));
@@ -114,9 +114,9 @@ void ReciprocalMass::smooth(const NodalVectors& in, NodalVectors& out, int threa
             sy += (f & 2u) ? d * in.y[n] : 0.0;
             sz += (f & 4u) ? d * in.z[n] : 0.0;
         }
-        mean_.x[e] = sx * freeMassInverse_[e][0];
-        mean_.y[e] = sy * freeMassInverse_[e][1];
-        mean_.z[e] = sz * freeMassInverse_[e][2];
+        mean_.x[e] = sx * meanWeight_[e][0];
+        mean_.y[e] = sy * meanWeight_[e][1];
+        mean_.z[e] = sz * meanWeight_[e][2];
     }
 #pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8192)
     for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {

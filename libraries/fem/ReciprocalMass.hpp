@@ -60,7 +60,7 @@ private:
 
     std::vector<mesh::Hex> hexes_;
     std::vector<std::array<double, 8>> share_;
-    std::vector<std::array<double, 3>> freeMassInverse_;   // per element and component: 1 / the mass its mean is over (0: no free mass)
+    std::vector<std::array<double, 3>> meanWeight_;   // per element and component: 1 / the mass its mean is over (0: no free mass)
     double pointLoadInverseMass(std::size_t node, int component) const;   // the bound on H_ii
     std::vector<double> lumped_;
     mutable std::vector<double> pointLoadMass_;

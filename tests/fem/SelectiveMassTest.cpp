@@ -39,6 +39,16 @@ NodalVectors wavy(std::size_t n, double phase)
     return v;
 }
 
+// x.H y = y.H x on two rough fields.
+void expectSymmetric(const ReciprocalMass& h, std::size_t n)
+{
+    const NodalVectors x = wavy(n, 0.3), y = wavy(n, 1.7);
+    NodalVectors hx, hy;
+    h.accelerations(x, hx, 1);
+    h.accelerations(y, hy, 1);
+    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y)));
+}
+
 TEST(SelectiveMass, KeepsTranslationAndScalesTheElementsDeformation)
 {
     const mesh::HexMesh one = mesh::boxMesh({0, 0, 0}, {0.01, 0.02, 0.005}, {1, 1, 1});
@@ -108,12 +118,7 @@ TEST(ReciprocalMass, SymmetricKeepsTranslationAndInvertsItsMomenta)
     const std::size_t n = plate.nodes.size();
     const auto lumped = solver.nodalMasses();
     const auto clamped = plate.nodesOf("xmin");
-    // x.H y = y.H x.
-    const NodalVectors x = wavy(n, 0.3), y = wavy(n, 1.7);
-    NodalVectors hx, hy;
-    h.accelerations(x, hx, 1);
-    h.accelerations(y, hy, 1);
-    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y)));
+    expectSymmetric(h, n);
     // A force in proportion to the lumped masses accelerates every free node alike, g.
     const Eigen::Vector3d g(0.2, -9.81, 3.0);
     NodalVectors weight(n), acceleration;
@@ -125,6 +130,7 @@ TEST(ReciprocalMass, SymmetricKeepsTranslationAndInvertsItsMomenta)
     std::cout << "uniform acceleration: largest deviation " << worst / g.norm() << " of g\n";
     EXPECT_LT(worst, 1e-13 * g.norm());
     // The momenta of velocities v give back v.
+    const NodalVectors x = wavy(n, 0.3);
     NodalVectors momentum, back;
     h.momentum(x, momentum, 1);
     h.accelerations(momentum, back, 1);
@@ -271,30 +277,23 @@ TEST(ReciprocalMass, WholeElementMeansSlowTheLayersBesideAClampAndABoard)
             for (int step = 0; step < 5000; ++step) tooLarge.step(big);
         },
         InstabilityError);
-    // Still symmetric.
-    const ReciprocalMass& h = *solver.reciprocalMass();
-    const std::size_t n = solver.nodalMasses().size();
-    const NodalVectors x = wavy(n, 0.3), y = wavy(n, 1.7);
-    NodalVectors hx, hy;
-    h.accelerations(x, hx, 1);
-    h.accelerations(y, hy, 1);
-    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y)));
+    expectSymmetric(*solver.reciprocalMass(), solver.nodalMasses().size());   // still symmetric
 }
 
 TEST(ReciprocalMass, WholeElementMeansAddTranslationalMassBesideABoard)
 {
-    const mesh::HexMesh reference = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, {8, 3, 2});
     for (const bool wholeElement : {false, true}) {
         ExplicitSolver solver = thinColumnBeam(4, wholeElement, false);
+        const std::vector<double>& x = solver.positions().x;   // the mesh's (nothing has moved)
         const auto masses = solver.nodalMasses();
         const std::size_t n = masses.size();
         NodalVectors uniform(n), momentum;
         double lumpedMomentum = 0, columnMass = 0;
         for (std::size_t i = 0; i < n; ++i)
-            if (std::abs(reference.nodes.x[i] - 0.08) > 1e-9) {   // the board's nodes move with it
+            if (std::abs(x[i] - 0.08) > 1e-9) {   // the board's nodes move with it
                 uniform.set(i, Eigen::Vector3d(1, 0, 0));
                 lumpedMomentum += masses[i];
-                if (std::abs(reference.nodes.x[i] - 0.07) < 1e-9) columnMass += masses[i];
+                if (std::abs(x[i] - 0.07) < 1e-9) columnMass += masses[i];
             }
         solver.reciprocalMass()->momentum(uniform, momentum, 1);
         double scaledMomentum = 0;

@@ -57,10 +57,11 @@ ControlSettings readControl(const Dictionary& d, const core::Messages& out)
         s.reciprocalSmoothingPasses = q.getOrDefault<int>("reciprocalSmoothingPasses", s.reciprocalSmoothingPasses);
         if (s.reciprocalSmoothingPasses < 1 || s.reciprocalSmoothingPasses > 64)
             throw q.error("reciprocalSmoothingPasses", "expected an integer from 1 to 64 (products with the smoothing operator per step)");
-        const std::vector<std::string> besideConstraints{"lumped", "scaled"};
+        const std::vector<std::string> besideConstraints{"boardMotion", "lumped", "scaled"};
         s.selectiveMassBesideConstraints = q.getChoiceOrDefault("selectiveMassBesideConstraints", besideConstraints, s.selectiveMassBesideConstraints);
-        if (s.selectiveMassBesideConstraints == "scaled" && s.selectiveMassMethod != "reciprocal")
-            throw q.error("selectiveMassBesideConstraints", "scaled needs selectiveMassMethod reciprocal (the consistent mass has no such choice)");
+        if (s.selectiveMassBesideConstraints != "lumped" && s.selectiveMassMethod != "reciprocal")
+            throw q.error("selectiveMassBesideConstraints", s.selectiveMassBesideConstraints +
+                                                                " needs selectiveMassMethod reciprocal (the consistent mass has no such choice)");
         if (s.selectiveMassScaling > 1) out.info("Selecting selective mass scaling %s\n", s.selectiveMassMethod.c_str());
         s.particleDensityScaling = q.getPositiveOrDefault("particleDensityScaling", 1.0);
         s.particleStiffnessScaling = q.getPositiveOrDefault("particleStiffnessScaling", 1.0);

@@ -56,7 +56,7 @@ struct QuasiStaticSettings {
     double selectiveMassScaling = 1.0;
     std::string selectiveMassMethod = "reciprocal";   // reciprocal | consistent (fem::SolverOptions)
     int reciprocalSmoothingPasses = 4;
-    std::string selectiveMassBesideConstraints = "lumped";   // lumped | scaled (fem::SolverOptions::reciprocalMeansOverWholeElement)
+    std::string selectiveMassBesideConstraints = "lumped";   // lumped | scaled | boardMotion (fem::SolverOptions::reciprocalMeans)
     double particleDensityScaling = 1.0;     // multiplies the particle densities
     double particleStiffnessScaling = 1.0;   // multiplies the particle Young's moduli (<= 1)
     double membraneDamping = 0.0;            // mass-proportional, 1/s

@@ -66,7 +66,9 @@ CoupledSolver::CoupledSolver(const CaseSettings& settings, const mesh::HexMesh& 
     options.selectiveMassMethod = q.selectiveMassMethod == "consistent" ? fem::SolverOptions::SelectiveMassMethod::consistent
                                                                          : fem::SolverOptions::SelectiveMassMethod::reciprocal;
     options.reciprocalSmoothingPasses = q.reciprocalSmoothingPasses;
-    options.reciprocalMeansOverWholeElement = q.selectiveMassBesideConstraints == "scaled";
+    options.reciprocalMeans = q.selectiveMassBesideConstraints == "scaled"      ? fem::ReciprocalMass::Means::overWholeElement
+                              : q.selectiveMassBesideConstraints == "boardMotion" ? fem::ReciprocalMass::Means::withBoardMotion
+                                                                                  : fem::ReciprocalMass::Means::overFreeMass;
     options.kineticDamping = q.kineticDamping;
     options.adaptiveDamping = q.adaptiveDamping;
     options.energyBalanceTolerance = settings_.control.limits.energyBalanceTolerance;

@@ -147,10 +147,53 @@ const SelectiveMass* ExplicitSolver::selectiveMass() const
 const ReciprocalMass* ExplicitSolver::reciprocalMass() const
 {
     if (selectiveBeta_.empty() || options_.selectiveMassMethod != SolverOptions::SelectiveMassMethod::reciprocal) return nullptr;
-    if (!reciprocalMass_)
+    if (!reciprocalMass_) {
+        std::vector<ReciprocalMass::Body> bodies;
+        if (options_.reciprocalMeans == ReciprocalMass::Means::withBoardMotion)
+            for (const TiedBody& body : bodies_) {
+                if (body.nodes.size() < 2) throw std::invalid_argument("reciprocal mass with the board's motion: a rigid body needs two tied nodes or more");
+                bodies.push_back({body.nodes, body.offsets, body.mass, body.inertia});
+            }
         reciprocalMass_.emplace(mesh_.hexes, elementShare_, selectiveBeta_.front(), options_.reciprocalSmoothingPasses, mass_, freeComponents(),
-                                options_.reciprocalMeansOverWholeElement);
+                                options_.reciprocalMeans, std::move(bodies));
+    }
     return &*reciprocalMass_;
+}
+
+bool ExplicitSolver::bodiesInReciprocalMass() const
+{
+    const ReciprocalMass* reciprocal = reciprocalMass();
+    return reciprocal && reciprocal->bodyCount() > 0;
+}
+
+std::vector<Eigen::Matrix3d> ExplicitSolver::bodyRotations() const
+{
+    std::vector<Eigen::Matrix3d> rotations;
+    for (const RigidBodyState& s : state_.rigidBodies) rotations.push_back(s.rotation);
+    return rotations;
+}
+
+std::array<std::int32_t, 2> ExplicitSolver::bodyMomentumNodes(std::size_t body) const
+{
+    return {bodies_[body].nodes[0], bodies_[body].nodes[1]};
+}
+
+std::array<Eigen::Vector3d, 2> ExplicitSolver::bodyLoad(std::size_t b) const
+{
+    const RigidBodyState& s = state_.rigidBodies[b];
+    Eigen::Vector3d total = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    for (auto n : bodies_[b].nodes) {
+        const Eigen::Vector3d f = externalForce_[n] - internalForce_[n];
+        total += f;
+        moment += (state_.position[n] - s.centre).cross(f);
+    }
+    return {total, moment};
+}
+
+Eigen::Vector3d ExplicitSolver::gyroscopicMoment(std::size_t b) const
+{
+    const RigidBodyState& s = state_.rigidBodies[b];
+    return s.angularVelocity.cross(s.rotation * bodies_[b].inertia * s.rotation.transpose() * s.angularVelocity);
 }
 
 std::span<const double> ExplicitSolver::pointLoadMasses() const
@@ -163,7 +206,25 @@ std::span<const double> ExplicitSolver::pointLoadMasses() const
 void ExplicitSolver::momentumOf(const NodalVectors& velocity, NodalVectors& momentum) const
 {
     if (const SelectiveMass* consistent = selectiveMass()) return consistent->multiply(velocity, momentum, threadCount());
-    if (const ReciprocalMass* reciprocal = reciprocalMass()) return reciprocal->momentum(velocity, momentum, threadCount());
+    if (const ReciprocalMass* reciprocal = reciprocalMass()) {
+        if (!bodiesInReciprocalMass()) return reciprocal->momentum(velocity, momentum, threadCount());
+        // The bodies' velocities after the nodes'; their momenta back into their tied nodes' entries.
+        NodalVectors generalized(reciprocal->size()), generalizedMomentum;
+        for (std::size_t i = 0; i < mass_.size(); ++i) generalized.set(i, velocity[i]);
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            generalized.set(reciprocal->bodyEntry(b), state_.rigidBodies[b].velocity);
+            generalized.set(reciprocal->bodyEntry(b) + 1, state_.rigidBodies[b].angularVelocity);
+        }
+        reciprocal->momentum(generalized, generalizedMomentum, threadCount(), bodyRotations());
+        momentum = NodalVectors(mass_.size());
+        for (std::size_t i = 0; i < mass_.size(); ++i) momentum.set(i, generalizedMomentum[i]);
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            const auto [linear, angular] = bodyMomentumNodes(b);
+            momentum.set(linear, generalizedMomentum[reciprocal->bodyEntry(b)]);
+            momentum.set(angular, generalizedMomentum[reciprocal->bodyEntry(b) + 1]);
+        }
+        return;
+    }
     momentum = NodalVectors(mass_.size());
     for (std::size_t i = 0; i < mass_.size(); ++i) momentum.set(i, mass_[i] * velocity[i]);
 }

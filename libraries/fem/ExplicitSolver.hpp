@@ -52,14 +52,18 @@ struct SolverOptions {
     double selectiveMassScaling = 1.0;
     enum class SelectiveMassMethod { reciprocal, consistent } selectiveMassMethod = SelectiveMassMethod::reciprocal;
     int reciprocalSmoothingPasses = 4;
-    // The reciprocal mass's element means beside held and rigid-body-tied nodes. false: over the
-    // element's free mass, so that the free nodes beside them translate with their lumped mass (a
-    // rigid translation with a tied body is exact). true: over the whole element's mass, the held
-    // and tied nodes counting as still, so that the free nodes' motion against them is slowed as
-    // the element deformation it is; a thinned cell between a free layer and a clamp or a rigid
-    // board then no longer sets the step. Its cost: the free nodes within the smoothing passes'
-    // reach of a tied body carry more than their lumped mass when they move with it.
-    bool reciprocalMeansOverWholeElement = false;
+    // The reciprocal mass's element means beside held and rigid-body-tied nodes (ReciprocalMass::Means).
+    //   overFreeMass: over the element's free mass, so that the free nodes beside them translate
+    //     with their lumped mass (a rigid translation with a tied body is exact); a thinned cell
+    //     between a free layer and a clamp or a rigid board then sets the step.
+    //   overWholeElement: over the whole element's mass, the held and tied nodes counting as still,
+    //     so that the free nodes' motion against them is slowed as the element deformation it is.
+    //     Its cost: the free nodes within the smoothing passes' reach of a tied body carry more than
+    //     their lumped mass when they move with it.
+    //   withBoardMotion: as overWholeElement, the tied nodes moving with their body, whose six
+    //     motions are degrees of freedom of the mass: its accelerations and momenta then come from
+    //     the reciprocal mass, and a translation with it is exact again.
+    ReciprocalMass::Means reciprocalMeans = ReciprocalMass::Means::overFreeMass;
     double massDamping = 0.0;                // alpha [1/s]: damping force -alpha m v
     bool kineticDamping = false;             // dynamic relaxation: zero velocities at kinetic-energy peaks
     // Dynamic relaxation by adaptive critical damping (Underwood 1983): mass damping 2 omega with
@@ -85,7 +89,9 @@ struct SolverState {
     double pendingDissipation = 0;   // kinetic damping: stopped at t_n, booked at t_(n+1)
     // Selective mass scaling: the momenta M v_(n-1/2) of the scaled mass (empty: none yet, or no
     // scaling), and for the consistent mass the accelerations M^-1 f of the last step, the first
-    // guess of the next step's solve.
+    // guess of the next step's solve. With the bodies' motions in the reciprocal mass
+    // (withBoardMotion) a body's momenta, linear and angular, are the momentum entries of its first
+    // and second tied node, which have none of their own (bodyMomentumNodes).
     NodalVectors momentum, acceleration;
     // criticalTimeStep()'s last power-iteration limit and the element estimate it was made with
     // (0: none yet), and a fingerprint of the model it was made for (masses, constraints, ties,
@@ -313,6 +319,15 @@ private:
     mutable std::optional<ReciprocalMass> reciprocalMass_;
     std::vector<std::uint8_t> freeComponents() const;     // per node: bits of the components neither prescribed nor tied
     NodalVectors residualForce_;                          // per-step scratch of the scaled mass
+    NodalVectors generalizedAcceleration_;                // with the bodies in the reciprocal mass: H f, the nodes' and the bodies'
+    bool bodiesInReciprocalMass() const;                  // withBoardMotion, with rigid bodies tied
+    std::vector<Eigen::Matrix3d> bodyRotations() const;
+    std::array<std::int32_t, 2> bodyMomentumNodes(std::size_t body) const;   // where a body's momenta are kept
+    // A rigid body's generalized force: the force fext - fint on its nodes and its moment about its
+    // centre; and w x J w of its lumped inertia J, by which the angular acceleration lags the
+    // moment (the angular momentum J w changes by the moment alone).
+    std::array<Eigen::Vector3d, 2> bodyLoad(std::size_t body) const;
+    Eigen::Vector3d gyroscopicMoment(std::size_t body) const;
     std::int64_t massSolveIterations_ = 0, massSolves_ = 0;
 
     std::vector<Constraint> constraints_;

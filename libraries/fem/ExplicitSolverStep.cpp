@@ -147,6 +147,30 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
         const double damp = 0.5 * alpha * dtAverage;
         // v_(n-1/2), kept before the update: the kinetic product and the damping's midpoint need it.
         const Eigen::Vector3d oldVelocity = s.velocity, oldAngular = s.angularVelocity;
+        if (bodiesInReciprocalMass()) {
+            // The accelerations are H's, and the momenta, kept in two tied nodes' entries, are
+            // updated as the nodes' are: M ((1 + damp) v_(n+1/2) - (1 - damp) v_(n-1/2)) = dt f,
+            // the angular one by the moment without the gyroscopic part (d(J w)/dt = moment).
+            const std::size_t entry = reciprocalMass()->bodyEntry(b);
+            const auto [linearSlot, angularSlot] = bodyMomentumNodes(b);
+            const auto [load, moment] = bodyLoad(b);
+            const Eigen::Vector3d oldMomentum = state_.momentum[linearSlot], oldAngularMomentum = state_.momentum[angularSlot];
+            s.velocity = ((1 - damp) * s.velocity + dtAverage * generalizedAcceleration_[entry]) / (1 + damp);
+            s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * generalizedAcceleration_[entry + 1]) / (1 + damp);
+            const Eigen::Vector3d momentum = ((1 - damp) * oldMomentum + dtAverage * load) / (1 + damp);
+            const Eigen::Vector3d angularMomentum = ((1 - damp) * oldAngularMomentum + dtAverage * moment) / (1 + damp);
+            state_.momentum.set(linearSlot, momentum);
+            state_.momentum.set(angularSlot, angularMomentum);
+            const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;
+            const Eigen::Vector3d wBefore = first ? (2.0 * oldAngular - s.angularVelocity).eval() : oldAngular;
+            kineticAtStep += 0.5 * vBefore.dot(momentum) + 0.5 * wBefore.dot(angularMomentum);
+            bodyDissipation_ += alpha * dtAverage * 0.25 *
+                                ((oldVelocity + s.velocity).dot(oldMomentum + momentum) + (oldAngular + s.angularVelocity).dot(oldAngularMomentum + angularMomentum));
+            s.centre += dt * s.velocity;
+            s.rotation = rotationFromVector(dt * s.angularVelocity) * s.rotation;
+            kinetic += 0.5 * s.velocity.dot(momentum) + 0.5 * s.angularVelocity.dot(angularMomentum);
+            continue;
+        }
         s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
         const Eigen::Vector3d gyroscopic = s.angularVelocity.cross(inertiaWorld * s.angularVelocity);
         s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopic)) / (1 + damp);
@@ -170,6 +194,11 @@ double ExplicitSolver::bodyKineticStoppable(const std::vector<RigidBodyState>& a
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
         const RigidBodyState& before = atStart[b];
         const RigidBodyState& after = state_.rigidBodies[b];
+        if (bodiesInReciprocalMass()) {   // the momenta at t_(n+1/2), from the update
+            const auto [linearSlot, angularSlot] = bodyMomentumNodes(b);
+            kinetic += 0.5 * before.velocity.dot(state_.momentum[linearSlot]) + 0.5 * before.angularVelocity.dot(state_.momentum[angularSlot]);
+            continue;
+        }
         const Eigen::Matrix3d inertiaWorld = before.rotation * bodies_[b].inertia * before.rotation.transpose();
         kinetic += 0.5 * bodies_[b].mass * before.velocity.dot(after.velocity) +
                    0.5 * before.angularVelocity.dot(inertiaWorld * after.angularVelocity);
@@ -268,7 +297,9 @@ void ExplicitSolver::scaledMassAccelerations(int threads)
     const std::size_t nNodes = mass_.size();
     const NodalVectors& fint = internalForce_;
     const NodalVectors& fext = externalForce_;
-    if (residualForce_.size() != nNodes) residualForce_ = NodalVectors(nNodes);
+    const bool bodies = bodiesInReciprocalMass();
+    const std::size_t size = bodies ? reciprocalMass()->size() : nNodes;
+    if (residualForce_.size() != size) residualForce_ = NodalVectors(size);
 #pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8 * kParallelThreshold)
     for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i)
         residualForce_.set(i, bodyOfNode_[i] >= 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(fext[i] - fint[i]));
@@ -276,6 +307,14 @@ void ExplicitSolver::scaledMassAccelerations(int threads)
     if (const SelectiveMass* consistent = selectiveMass()) {
         massSolveIterations_ += consistent->solve(residualForce_, state_.acceleration, threads);
         ++massSolves_;
+    } else if (bodies) {
+        // The bodies' loads after the nodes' forces; H gives the bodies' accelerations too.
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            const auto [force, moment] = bodyLoad(b);
+            residualForce_.set(reciprocalMass()->bodyEntry(b), force);
+            residualForce_.set(reciprocalMass()->bodyEntry(b) + 1, moment - gyroscopicMoment(b));
+        }
+        reciprocalMass()->accelerations(residualForce_, generalizedAcceleration_, threads, bodyRotations());
     } else {
         reciprocalMass()->accelerations(residualForce_, state_.acceleration, threads);
     }
@@ -296,6 +335,7 @@ ExplicitSolver::NodeSums ExplicitSolver::advanceVelocities(const StepTimes& time
     const bool sms = massIsScaled();
     NodalVectors& v = state_.velocity;
     NodalVectors& momentum = state_.momentum;
+    const NodalVectors& scaledAcceleration = bodiesInReciprocalMass() ? generalizedAcceleration_ : state_.acceleration;
     const NodalVectors& fint = internalForce_;
     const NodalVectors& fext = externalForce_;
     const NodalVectors& fprev = state_.previousExternalForce;
@@ -315,7 +355,7 @@ ExplicitSolver::NodeSums ExplicitSolver::advanceVelocities(const StepTimes& time
                 reactionSquared += fint[i](c) * fint[i](c);
                 residual(c) = applied(c) = 0.0;
             }
-        const Eigen::Vector3d accel = sms ? state_.acceleration[i] : Eigen::Vector3d((fext[i] - fint[i]) / m);
+        const Eigen::Vector3d accel = sms ? scaledAcceleration[i] : Eigen::Vector3d((fext[i] - fint[i]) / m);
         const Eigen::Vector3d updated = ((1 - damp) * old + dtAverage * accel) / (1 + damp);
         v.x[i] = updated.x();
         v.y[i] = updated.y();
@@ -397,6 +437,8 @@ void ExplicitSolver::stopFreeMotion(const std::vector<RigidBodyState>& bodiesAtS
         state_.rigidBodies[b] = bodiesAtStart[b];
         state_.rigidBodies[b].velocity.setZero();
         state_.rigidBodies[b].angularVelocity.setZero();
+        if (bodiesInReciprocalMass())
+            for (const auto slot : bodyMomentumNodes(b)) state_.momentum.set(slot, Eigen::Vector3d::Zero());
     }
 }
 
@@ -508,7 +550,9 @@ std::uint64_t ExplicitSolver::modelFingerprint() const
     add(mass_.data(), mass_.size() * sizeof(double));
     add(selectiveBeta_.data(), selectiveBeta_.size() * sizeof(double));
     for (const int v : {static_cast<int>(options_.selectiveMassMethod), options_.reciprocalSmoothingPasses}) add(&v, sizeof v);
-    if (options_.reciprocalMeansOverWholeElement) add("whole-element means", 19);   // (absent: the fingerprints of earlier states hold)
+    // (Absent by default: the fingerprints of earlier states hold.)
+    if (options_.reciprocalMeans == ReciprocalMass::Means::overWholeElement) add("whole-element means", 19);
+    if (options_.reciprocalMeans == ReciprocalMass::Means::withBoardMotion) add("board-motion means", 18);
     add(constrained_.data(), constrained_.size());
     add(bodyOfNode_.data(), bodyOfNode_.size() * sizeof(std::int32_t));
     for (const double v : {moduli_.young, moduli_.poisson, moduli_.shear, moduli_.bulk, options_.hourglass.coefficient}) add(&v, sizeof v);

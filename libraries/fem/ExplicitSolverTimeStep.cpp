@@ -147,8 +147,25 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
         if (scaled) {
             // The first guess K u / m_lumped; a loose tolerance: the iteration only needs the direction.
             if (consistent) consistent->solve(ku, u, threadCount(), 1e-6);
-            if (reciprocal) reciprocal->accelerations(ku, u, threadCount());
-            for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            if (reciprocal && bodiesInReciprocalMass()) {
+                // The bodies' shares of K u after the nodes'; H moves the bodies and their nodes.
+                NodalVectors generalized(reciprocal->size()), accelerations;
+                for (std::size_t i = 0; i < n; ++i) generalized.set(i, bodyOfNode_[i] >= 0 ? Eigen::Vector3d::Zero() : ku[i]);
+                for (std::size_t b = 0; b < bodies_.size(); ++b) {
+                    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+                    for (auto node : bodies_[b].nodes) {
+                        force += ku[node];
+                        moment += (x0[node] - state_.rigidBodies[b].centre).cross(ku[node]);
+                    }
+                    generalized.set(reciprocal->bodyEntry(b), force);
+                    generalized.set(reciprocal->bodyEntry(b) + 1, moment);
+                }
+                reciprocal->accelerations(generalized, accelerations, threadCount(), bodyRotations());
+                for (std::size_t i = 0; i < n; ++i) u.set(i, accelerations[i]);
+            } else if (reciprocal) {
+                reciprocal->accelerations(ku, u, threadCount());
+            }
+            for (std::size_t b = 0; b < bodies_.size() && !bodiesInReciprocalMass(); ++b) {
                 const TiedBody& body = bodies_[b];
                 const RigidBodyState& state = state_.rigidBodies[b];
                 Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();

@@ -20,15 +20,25 @@
 // keep their lumped inverse mass. By default they are left out of the element means, which are
 // over an element's free mass, so that T 1 = 1 on the free nodes; but then a free layer moving
 // against a clamp or a rigid board looks like a translation to T and keeps its lumped inverse
-// mass, and a thinned cell between them sets the step. With meansOverWholeElement the means are
-// over the element's whole mass (m_e as above), the held and tied nodes counting as still: a free
-// layer moving against them is an element deformation and slowed. H stays symmetric and at least
-// D^-1 / (1 + beta), but T 1 < 1 beside them: beside a clamp nothing translates, beside a board
-// the free nodes carry more than their lumped mass when they move with it (docs/model.md).
+// mass, and a thinned cell between them sets the step. With Means::overWholeElement the
+// means are over the element's whole mass (m_e as above), the held and tied nodes counting as
+// still: a free layer moving against them is an element deformation and slowed. H stays symmetric
+// and at least D^-1 / (1 + beta), but T 1 < 1 beside them: beside a clamp nothing translates,
+// beside a board the free nodes carry more than their lumped mass when they move with it
+// (docs/model.md). Means::withBoardMotion takes the rigid bodies' six motions as degrees of
+// freedom of H: a tied node's value is its body's rigid motion at the node, it takes part in the
+// element means over the whole mass, and a body's output is its lumped 6 x 6 mass's inverse
+// applied to the forces and moments of its nodes' share of C, its own mass an element of its own.
+// So C_q = B^T C B + M_body and D_q = B^T D B + M_body, B the map from (free components, body
+// motions) to nodal values: H stays symmetric and at least D_q^-1 / (1 + beta), a translation of
+// the nodes with their board is exact again (T_q 1 = 1), and the layer beside the board moving
+// against it is slowed. Vectors then hold the nodes and after them two entries per body.
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "fem/NodalVectors.hpp"
 #include "fem/NodeElementAdjacency.hpp"
@@ -38,25 +48,49 @@ namespace softgrain::fem {
 
 class ReciprocalMass {
 public:
-    ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std::array<double, 8>> elementShares, double beta, int smoothingPasses,
-                   std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents, bool meansOverWholeElement = false);
+    enum class Means { overFreeMass, overWholeElement, withBoardMotion };
+    // A rigid body tied to nodes: its nodes, their offsets from its centre, and its mass and
+    // inertia about that centre (body and tied nodes together), in the frame of the tie.
+    struct Body {
+        std::vector<std::int32_t> nodes;
+        std::vector<Eigen::Vector3d> offsets;
+        double mass = 0;
+        Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    };
 
-    // a = H f.
-    void accelerations(const NodalVectors& force, NodalVectors& acceleration, int threads) const;
+    ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std::array<double, 8>> elementShares, double beta, int smoothingPasses,
+                   std::span<const double> lumpedMass, std::vector<std::uint8_t> freeComponents, Means means = Means::overFreeMass,
+                   std::vector<Body> bodies = {});
+
+    // With Means::withBoardMotion every vector holds the nodes, then per body two entries: at
+    // bodyEntry(b) its linear part (a force, an acceleration, a momentum), at the next its angular
+    // part (the moment about its centre, the angular acceleration, the angular momentum). The
+    // bodies' rotations from the tie's frame come with each call. Otherwise vectors hold the nodes.
+    std::size_t size() const { return lumped_.size() + 2 * bodies_.size(); }
+    std::size_t bodyEntry(std::size_t body) const { return lumped_.size() + 2 * body; }
+    std::size_t bodyCount() const { return bodies_.size(); }
+
+    // a = H f. With the bodies, a tied node's acceleration is its body's rigid motion at the node.
+    void accelerations(const NodalVectors& force, NodalVectors& acceleration, int threads, std::span<const Eigen::Matrix3d> rotations = {}) const;
     // p = H^-1 v, the momenta of velocities v (conjugate gradients on H; for a start or a restart
-    // with velocities but no momenta, not per step).
-    void momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads) const;
+    // with velocities but no momenta, not per step). With the bodies, the tied nodes' entries of v
+    // are ignored and their momenta 0: theirs are their body's.
+    void momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads, std::span<const Eigen::Matrix3d> rotations = {}) const;
     // A lower bound on the mass a point force on the node moves, 1 / H_ii: what a contact pressing
     // on the node sees. S = D^-1/2 C D^-1/2 has eigenvalues in [0, 1], so (S^p)_ii falls with p:
     // exact for p = 1 and 2 (S_ii, |S e_i|^2), by (S^2)_ii for p = 3 and by (S^4)_ii = |S^2 e_i|^2
     // for p >= 4, the largest over the node's free components. Computed at the first call (a walk
-    // over the two rings of elements around each node).
+    // over the two rings of elements around each node). With the bodies, the walk stops at their
+    // nodes, as if they were held: the products through a body, whose mass is many nodes', are left out.
     std::span<const double> pointLoadMasses() const;
     double beta() const { return beta_; }
     int smoothingPasses() const { return passes_; }
 
 private:
-    void smooth(const NodalVectors& in, NodalVectors& out, int threads) const;   // out = T in (free components)
+    void smooth(const NodalVectors& in, NodalVectors& out, int threads, std::span<const Eigen::Matrix3d> rotations) const;   // out = T in
+    // Sets the tied nodes' entries of v to their bodies' rigid motion (v's body entries).
+    void placeOnTiedNodes(NodalVectors& v, std::span<const Eigen::Matrix3d> rotations) const;
+    Eigen::Matrix3d worldInertia(std::size_t body, std::span<const Eigen::Matrix3d> rotations) const;
 
     std::vector<mesh::Hex> hexes_;
     std::vector<std::array<double, 8>> share_;
@@ -65,6 +99,8 @@ private:
     std::vector<double> lumped_;
     mutable std::vector<double> pointLoadMass_;
     std::vector<std::uint8_t> free_;
+    std::vector<std::uint8_t> inMeans_;   // per node: the components in the element means (free, or tied with the bodies)
+    std::vector<Body> bodies_;            // with Means::withBoardMotion only
     NodeElementAdjacency adjacency_;
     double beta_;
     int passes_;

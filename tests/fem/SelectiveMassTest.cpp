@@ -40,13 +40,19 @@ NodalVectors wavy(std::size_t n, double phase)
 }
 
 // x.H y = y.H x on two rough fields.
-void expectSymmetric(const ReciprocalMass& h, std::size_t n)
+// x.H y = y.H x. With bodies in the mass the vectors hold their entries after the nodes', the
+// tied nodes' entries are none of H's (it sets them to their bodies' motion) and the bodies turned.
+void expectSymmetric(const ReciprocalMass& h, std::size_t n, std::span<const std::int32_t> tiedNodes = {})
 {
-    const NodalVectors x = wavy(n, 0.3), y = wavy(n, 1.7);
-    NodalVectors hx, hy;
-    h.accelerations(x, hx, 1);
-    h.accelerations(y, hy, 1);
-    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y)));
+    NodalVectors x = wavy(h.size(), 0.3), y = wavy(h.size(), 1.7), hx, hy;
+    for (const auto node : tiedNodes) {
+        x.set(node, Eigen::Vector3d::Zero());
+        y.set(node, Eigen::Vector3d::Zero());
+    }
+    const std::vector<Eigen::Matrix3d> rotations(h.bodyCount(), Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix());
+    h.accelerations(x, hx, 1, rotations);
+    h.accelerations(y, hy, 1, rotations);
+    EXPECT_NEAR(dot(y, hx), dot(x, hy), 1e-13 * std::sqrt(dot(hx, hx) * dot(y, y))) << "on " << n << " nodes";
 }
 
 TEST(SelectiveMass, KeepsTranslationAndScalesTheElementsDeformation)
@@ -230,14 +236,22 @@ ExplicitSolver suddenlyLoadedBeam(double factor, Method method)
 // free mass, the free layers beside the clamp and the board move against them as free
 // translations, only partly slowed, and set the step once the thin cells are slowed; over the
 // whole element they are slowed as the deformation of the cells beside them they are.
-// References: the bound sqrt(1 + beta) = 4, and the central-difference limit (stable at 0.9 of
-// the calibrated step under a sudden load, stopped at 1.2 of it). Measured: gains over the lumped
-// step of 1.40 over the free mass and 2.46 over the whole element; the worst balance error at 0.9
-// of it 2.3e-4. The cost, measured on the beam with its board and no clamp: a uniform velocity's
-// momentum on the free nodes exceeds their lumped one by 5.3 times the mass of the board-side
-// column's free nodes (a translation with the board is no longer free of added mass; over the free
-// mass it is, to round-off).
-ExplicitSolver thinColumnBeam(double factor, bool wholeElement, bool clamped)
+// With the board's six motions in the mass (Means::withBoardMotion) the layer beside the board is
+// slowed too, but the board's own mass is an element of its own that no mean smooths, and on this
+// light board (1.2 g, a fifth of a column of the beam) the board moving against the thin cell sets
+// the step. References: the bound sqrt(1 + beta) = 4, and the central-difference limit (stable at
+// 0.9 of the calibrated step under a sudden load, stopped at 1.2 of it). Measured: gains over the
+// lumped step of 1.40 over the free mass, 2.46 over the whole element and 1.85 with the board's
+// motion; the worst balance error at 0.9 of it 2.3e-4, and 0.011 with the board's motion, whose
+// coupling between the board and its neighbours turns with the board while the step takes the
+// mass as constant (0.5 % at 0.7 of the step, 1.2e-4 with a load that only stretches the beam).
+// The cost, measured on the beam with its board and no clamp: a uniform velocity's momentum on
+// the free nodes exceeds their lumped one by 5.3 times the mass of the board-side column's free
+// nodes over the whole element (a translation with the board is no longer free of added mass);
+// over the free mass and with the board's motion (the board moving too) it is, to round-off.
+using Means = ReciprocalMass::Means;
+
+ExplicitSolver thinColumnBeam(double factor, Means means, bool clamped)
 {
     mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.08, 0.03, 0.02}, {8, 3, 2});
     for (double& x : beam.nodes.x) {
@@ -245,7 +259,7 @@ ExplicitSolver thinColumnBeam(double factor, bool wholeElement, bool clamped)
         else if (std::abs(x - 0.06) < 1e-9) x = 0.068;
     }
     SolverOptions options = scaledOptions(factor, Method::reciprocal);
-    options.reciprocalMeansOverWholeElement = wholeElement;
+    options.reciprocalMeans = means;
     ExplicitSolver solver(beam, NeoHookean::fromYoungAndPoisson(1e6, 0.48), options);
     if (clamped) solver.fixNodes(beam.nodesOf("xmin"));
     solver.tieRigidBody(beam.nodesOf("xmax"), RigidBodyProperties::box(1000, {0.002, 0.03, 0.02}, {0.081, 0.015, 0.01}));
@@ -253,41 +267,66 @@ ExplicitSolver thinColumnBeam(double factor, bool wholeElement, bool clamped)
     return solver;
 }
 
+const char* nameOf(Means means)
+{
+    return means == Means::overFreeMass ? "over the free mass" : means == Means::overWholeElement ? "over the whole element" : "with the board's motion";
+}
+
+std::vector<std::int32_t> tiedNodesOf(const ExplicitSolver& solver)
+{
+    std::vector<std::int32_t> tied;
+    for (std::size_t i = 0; i < solver.positions().size(); ++i)
+        if (std::abs(solver.positions().x[i] - 0.08) < 1e-9) tied.push_back(std::int32_t(i));
+    return tied;
+}
+
 TEST(ReciprocalMass, WholeElementMeansSlowTheLayersBesideAClampAndABoard)
 {
-    const double lumped = thinColumnBeam(1, false, true).criticalTimeStep();
-    const double overFree = thinColumnBeam(4, false, true).criticalTimeStep() / lumped;
-    ExplicitSolver solver = thinColumnBeam(4, true, true);
-    const double critical = solver.criticalTimeStep();
-    std::cout << "step gain over the lumped mass: over the free mass " << overFree << ", over the whole element " << critical / lumped << "\n";
-    EXPECT_LT(overFree, 1.6);                 // the layers beside the constraints set the step
-    EXPECT_GT(critical / lumped, 2.2);        // slowed
-    EXPECT_LE(critical / lumped, 4.0 * 1.01);
-    double worst = 0;
-    for (int step = 0; step < 8000; ++step) {
-        ASSERT_NO_THROW(solver.step(0.9 * critical)) << "at step " << step;
-        worst = std::max(worst, solver.energy().relativeBalanceError());
+    const double lumped = thinColumnBeam(1, Means::overFreeMass, true).criticalTimeStep();
+    const double overFree = thinColumnBeam(4, Means::overFreeMass, true).criticalTimeStep() / lumped;
+    std::cout << "step gain over the lumped mass: over the free mass " << overFree << "\n";
+    EXPECT_LT(overFree, 1.6);   // the layers beside the constraints set the step
+    struct Bracket {
+        Means means;
+        double gainLow, gainHigh, balance;
+    };
+    for (const Bracket c : {Bracket{Means::overWholeElement, 2.2, 4.0 * 1.01, 0.01}, Bracket{Means::withBoardMotion, 1.7, 2.0, 0.02}}) {
+        const Means means = c.means;
+        ExplicitSolver solver = thinColumnBeam(4, means, true);
+        const std::vector<std::int32_t> tied = tiedNodesOf(solver);   // before anything moves
+        const double critical = solver.criticalTimeStep();
+        std::cout << "  " << nameOf(means) << " " << critical / lumped << "\n";
+        EXPECT_GT(critical / lumped, c.gainLow);   // slowed
+        EXPECT_LE(critical / lumped, c.gainHigh);
+        double worst = 0;
+        for (int step = 0; step < 8000; ++step) {
+            ASSERT_NO_THROW(solver.step(0.9 * critical)) << nameOf(means) << ", at step " << step;
+            worst = std::max(worst, solver.energy().relativeBalanceError());
+        }
+        std::cout << "    at 0.9 of it: worst balance error " << worst << "\n";
+        EXPECT_LT(worst, c.balance);
+        ExplicitSolver tooLarge = thinColumnBeam(4, means, true);
+        EXPECT_THROW(
+            {
+                const double big = 1.2 * tooLarge.criticalTimeStep();
+                for (int step = 0; step < 5000; ++step) tooLarge.step(big);
+            },
+            InstabilityError)
+            << nameOf(means);
+        expectSymmetric(*solver.reciprocalMass(), solver.nodalMasses().size(), tied);   // still symmetric
     }
-    std::cout << "  at 0.9 of it: worst balance error " << worst << "\n";
-    EXPECT_LT(worst, 0.01);
-    ExplicitSolver tooLarge = thinColumnBeam(4, true, true);
-    EXPECT_THROW(
-        {
-            const double big = 1.2 * tooLarge.criticalTimeStep();
-            for (int step = 0; step < 5000; ++step) tooLarge.step(big);
-        },
-        InstabilityError);
-    expectSymmetric(*solver.reciprocalMass(), solver.nodalMasses().size());   // still symmetric
 }
 
 TEST(ReciprocalMass, WholeElementMeansAddTranslationalMassBesideABoard)
 {
-    for (const bool wholeElement : {false, true}) {
-        ExplicitSolver solver = thinColumnBeam(4, wholeElement, false);
+    for (const Means means : {Means::overFreeMass, Means::overWholeElement, Means::withBoardMotion}) {
+        ExplicitSolver solver = thinColumnBeam(4, means, false);
+        const ReciprocalMass& h = *solver.reciprocalMass();
         const std::vector<double>& x = solver.positions().x;   // the mesh's (nothing has moved)
         const auto masses = solver.nodalMasses();
         const std::size_t n = masses.size();
-        NodalVectors uniform(n), momentum;
+        // A uniform velocity of the free nodes, and with the board's motion in the mass of the board too.
+        NodalVectors uniform(h.size()), momentum;
         double lumpedMomentum = 0, columnMass = 0;
         for (std::size_t i = 0; i < n; ++i)
             if (std::abs(x[i] - 0.08) > 1e-9) {   // the board's nodes move with it
@@ -295,13 +334,21 @@ TEST(ReciprocalMass, WholeElementMeansAddTranslationalMassBesideABoard)
                 lumpedMomentum += masses[i];
                 if (std::abs(x[i] - 0.07) < 1e-9) columnMass += masses[i];
             }
-        solver.reciprocalMass()->momentum(uniform, momentum, 1);
+        double boardMass = 0;
+        if (h.bodyCount() == 1) {
+            uniform.set(h.bodyEntry(0), Eigen::Vector3d(1, 0, 0));
+            // The body's lumped mass: the board's and its tied nodes' (thinColumnBeam's board).
+            boardMass = RigidBodyProperties::box(1000, {0.002, 0.03, 0.02}, {0.081, 0.015, 0.01}).mass;
+            for (const auto node : tiedNodesOf(solver)) boardMass += masses[node];
+        }
+        const std::vector<Eigen::Matrix3d> still(h.bodyCount(), Eigen::Matrix3d::Identity());
+        h.momentum(uniform, momentum, 1, still);
         double scaledMomentum = 0;
-        for (std::size_t i = 0; i < n; ++i) scaledMomentum += momentum.x[i];
-        const double excess = (scaledMomentum - lumpedMomentum) / columnMass;
-        std::cout << (wholeElement ? "over the whole element" : "over the free mass") << ": a uniform velocity's momentum exceeds the lumped one by "
-                  << excess << " of the board-side column's free mass\n";
-        if (wholeElement) EXPECT_NEAR(excess, 5.3, 1.0);   // the cost, documented
+        for (std::size_t i = 0; i < h.size(); ++i)
+            if (i >= n || std::abs(x[i] - 0.08) > 1e-9) scaledMomentum += momentum.x[i];
+        const double excess = (scaledMomentum - lumpedMomentum - boardMass) / columnMass;
+        std::cout << nameOf(means) << ": a uniform velocity's momentum exceeds the lumped one by " << excess << " of the board-side column's free mass\n";
+        if (means == Means::overWholeElement) EXPECT_NEAR(excess, 5.3, 1.0);   // the cost, documented
         else EXPECT_NEAR(excess, 0.0, 1e-8);   // a translation with the board keeps its lumped momentum
     }
 }
@@ -350,11 +397,11 @@ TEST_P(ScaledMass, RaisesTheCriticalStepAndStaysStableBelowIt)
 
 // Tip deflection of a free cantilever after a half-sine tip pulse: the mean period of its
 // upward zero crossings over three periods.
-double firstBendingPeriod(double factor, Method method, bool wholeElementMeans = false, bool tipBoard = false)
+double firstBendingPeriod(double factor, Method method, Means means = Means::overFreeMass, bool tipBoard = false)
 {
     static const mesh::HexMesh beam = mesh::boxMesh({0, 0, 0}, {0.2, 0.01, 0.01}, {40, 2, 2});
     SolverOptions options = scaledOptions(factor, method);
-    options.reciprocalMeansOverWholeElement = wholeElementMeans;
+    options.reciprocalMeans = means;
     ExplicitSolver solver(beam, StVenantKirchhoff::fromYoungAndPoisson(1e6, 0.3), options);
     solver.fixNodes(beam.nodesOf("xmin"));
     // A rigid board of a tenth of the beam's mass on its tip (the finger's end board).
@@ -389,20 +436,22 @@ TEST_P(ScaledMass, KeepsTheFirstBendingPeriod)
 
 // The cost of the whole element's means in the dynamics: the clamped beam of the test above with
 // a rigid board of a tenth of its mass on its tip, its first bending period with the reciprocal
-// mass x4 over the free mass and over the whole element, against the lumped mass's. Measured:
-// +0.6 % over the free mass, +9.7 % over the whole element (without the board +0.66 %: the cost is
-// the board's, whose free neighbours carry more than their lumped mass as they move with it). The
-// bracket documents the cost; it is no accuracy claim.
+// mass x4 against the lumped mass's. Measured: +0.6 % over the free mass, +9.7 % over the whole
+// element (without the board +0.66 %: the cost is the board's, whose free neighbours carry more
+// than their lumped mass as they move with it), +0.5 % with the board's motion in the mass. The
+// bracket of the whole element's documents its cost; it is no accuracy claim.
 TEST(ReciprocalMass, WholeElementMeansLengthenTheFirstBendingPeriodWithATipBoard)
 {
-    const double lumped = firstBendingPeriod(1, Method::reciprocal, false, true);
-    const double overFree = firstBendingPeriod(4, Method::reciprocal, false, true);
-    const double overWhole = firstBendingPeriod(4, Method::reciprocal, true, true);
+    const double lumped = firstBendingPeriod(1, Method::reciprocal, Means::overFreeMass, true);
+    const double overFree = firstBendingPeriod(4, Method::reciprocal, Means::overFreeMass, true);
+    const double overWhole = firstBendingPeriod(4, Method::reciprocal, Means::overWholeElement, true);
+    const double withBoard = firstBendingPeriod(4, Method::reciprocal, Means::withBoardMotion, true);
     std::cout << "first bending period with a tip board: lumped " << lumped << " s, over the free mass " << overFree / lumped - 1
-              << ", over the whole element " << overWhole / lumped - 1 << "\n";
+              << ", over the whole element " << overWhole / lumped - 1 << ", with the board's motion " << withBoard / lumped - 1 << "\n";
     EXPECT_NEAR(overFree / lumped, 1.0, 0.01);
     EXPECT_GT(overWhole / lumped - 1, 0.05);
     EXPECT_LT(overWhole / lumped - 1, 0.15);
+    EXPECT_NEAR(withBoard / lumped, 1.0, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ScaledMass,

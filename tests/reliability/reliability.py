@@ -335,7 +335,7 @@ CASES = [
     Case("demFemSolver.unknownBesideConstraints", "demFemSolver", "selectiveMassBesideConstraints 'clamped'",
          [set_value(CONTROL, "selectiveMassBesideConstraints", "clamped")], file=CONTROL,
          line_of=r"^\s*selectiveMassBesideConstraints", keyword="selectiveMassBesideConstraints",
-         expect=["unknown choice 'clamped'", "Valid choices: lumped, scaled"]),
+         expect=["unknown choice 'clamped'", "Valid choices: boardMotion, lumped, scaled"]),
     Case("demFemSolver.besideConstraintsNeedsReciprocal", "demFemSolver",
          "selectiveMassBesideConstraints scaled with the consistent mass",
          [set_value(CONTROL, "selectiveMassBesideConstraints", "scaled"), set_value(CONTROL, "selectiveMassMethod", "consistent")],

@@ -36,6 +36,9 @@ void describeRun(const coupling::CaseSettings& settings, const coupling::Coupled
                     q.selectiveMassBesideConstraints == "scaled"
                         ? "; beside the clamp and the end board too, the free nodes there heavier in a translation with the board "
                           "(quasiStatic/selectiveMassBesideConstraints scaled)"
+                    : q.selectiveMassBesideConstraints == "boardMotion"
+                        ? "; beside the clamp and the end board too, the board's motions degrees of freedom of the mass "
+                          "(quasiStatic/selectiveMassBesideConstraints boardMotion)"
                         : "");
     const double endTime = settings.control.endTime;
     if (solver.time() < endTime) {

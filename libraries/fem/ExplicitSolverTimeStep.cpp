@@ -147,35 +147,32 @@ double ExplicitSolver::criticalTimeStepByPowerIteration(int iterations) const
         if (scaled) {
             // The first guess K u / m_lumped; a loose tolerance: the iteration only needs the direction.
             if (consistent) consistent->solve(ku, u, threadCount(), 1e-6);
+            // The bodies' shares of K u: their force and moment about their centres.
+            std::vector<std::array<Eigen::Vector3d, 2>> bodyShare(bodies_.size(), {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+            for (std::size_t b = 0; b < bodies_.size(); ++b)
+                for (auto node : bodies_[b].nodes) {
+                    bodyShare[b][0] += ku[node];
+                    bodyShare[b][1] += (x0[node] - state_.rigidBodies[b].centre).cross(ku[node]);
+                }
             if (reciprocal && bodiesInReciprocalMass()) {
-                // The bodies' shares of K u after the nodes'; H moves the bodies and their nodes.
+                // With the bodies' motions in H, H moves the bodies and their nodes.
                 NodalVectors generalized(reciprocal->size()), accelerations;
                 for (std::size_t i = 0; i < n; ++i) generalized.set(i, bodyOfNode_[i] >= 0 ? Eigen::Vector3d::Zero() : ku[i]);
                 for (std::size_t b = 0; b < bodies_.size(); ++b) {
-                    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-                    for (auto node : bodies_[b].nodes) {
-                        force += ku[node];
-                        moment += (x0[node] - state_.rigidBodies[b].centre).cross(ku[node]);
-                    }
-                    generalized.set(reciprocal->bodyEntry(b), force);
-                    generalized.set(reciprocal->bodyEntry(b) + 1, moment);
+                    generalized.set(reciprocal->bodyEntry(b), bodyShare[b][0]);
+                    generalized.set(reciprocal->bodyEntry(b) + 1, bodyShare[b][1]);
                 }
                 reciprocal->accelerations(generalized, accelerations, threadCount(), bodyRotations());
                 for (std::size_t i = 0; i < n; ++i) u.set(i, accelerations[i]);
-            } else if (reciprocal) {
-                reciprocal->accelerations(ku, u, threadCount());
-            }
-            for (std::size_t b = 0; b < bodies_.size() && !bodiesInReciprocalMass(); ++b) {
-                const TiedBody& body = bodies_[b];
-                const RigidBodyState& state = state_.rigidBodies[b];
-                Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-                for (auto node : body.nodes) {
-                    force += ku[node];
-                    torque += (x0[node] - state.centre).cross(ku[node]);
+            } else {
+                if (reciprocal) reciprocal->accelerations(ku, u, threadCount());
+                for (std::size_t b = 0; b < bodies_.size(); ++b) {   // the body's own mass and inertia
+                    const TiedBody& body = bodies_[b];
+                    const RigidBodyState& state = state_.rigidBodies[b];
+                    const Eigen::Vector3d linear = bodyShare[b][0] / body.mass;
+                    const Eigen::Vector3d angular = (state.rotation * body.inertia * state.rotation.transpose()).inverse() * bodyShare[b][1];
+                    for (auto node : body.nodes) u.set(node, linear + angular.cross(x0[node] - state.centre));
                 }
-                const Eigen::Vector3d linear = force / body.mass;
-                const Eigen::Vector3d angular = (state.rotation * body.inertia * state.rotation.transpose()).inverse() * torque;
-                for (auto node : body.nodes) u.set(node, linear + angular.cross(x0[node] - state.centre));
             }
             double kMk = 0;
             for (std::size_t i = 0; i < n; ++i) kMk += ku[i].dot(u[i]);

@@ -110,7 +110,11 @@ double ReciprocalMass::pointLoadInverseMass(std::size_t node, int c) const
         smooth = squaredNorm(next);   // (S^2)_ii, equal for p = 2, a bound for p = 3
     } else {
         applyS(next, vector);         // S^2 e_i
-        smooth = squaredNorm(vector); // (S^4)_ii
+        if (passes_ >= 16) {          // S^4 e_i: (S^8)_ii, two rings further
+            applyS(vector, next);
+            applyS(next, vector);
+        }
+        smooth = squaredNorm(vector); // (S^4)_ii, or (S^8)_ii
     }
     return (1.0 / (1.0 + beta_) + beta_ / (1.0 + beta_) * smooth) / lumped_[node];
 }

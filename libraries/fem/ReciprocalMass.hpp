@@ -78,9 +78,10 @@ public:
     void momentum(const NodalVectors& velocity, NodalVectors& momentum, int threads, std::span<const Eigen::Matrix3d> rotations = {}) const;
     // A lower bound on the mass a point force on the node moves, 1 / H_ii: what a contact pressing
     // on the node sees. S = D^-1/2 C D^-1/2 has eigenvalues in [0, 1], so (S^p)_ii falls with p:
-    // exact for p = 1 and 2 (S_ii, |S e_i|^2), by (S^2)_ii for p = 3 and by (S^4)_ii = |S^2 e_i|^2
-    // for p >= 4, the largest over the node's free components. Computed at the first call (a walk
-    // over the two rings of elements around each node). With the bodies, the walk stops at their
+    // exact for p = 1 and 2 (S_ii, |S e_i|^2), by (S^2)_ii for p = 3, by (S^4)_ii = |S^2 e_i|^2
+    // for 4 <= p < 16 and by (S^8)_ii = |S^4 e_i|^2 for p >= 16, the largest over the node's free
+    // components. Computed at the first call (a walk over the two rings of elements around each
+    // node, or four: the loose bound of S^4 would keep a contact's step near that of 8 passes). With the bodies, the walk stops at their
     // nodes, as if they were held: the products through a body, whose mass is many nodes', are left out.
     std::span<const double> pointLoadMasses() const;
     double beta() const { return beta_; }

@@ -191,7 +191,8 @@ TEST(ReciprocalMass, WindowResidualEqualsTheSolvedMomentumBalance)
 TEST(ReciprocalMass, PointLoadMassBoundsTheExactOne)
 {
     const mesh::HexMesh plate = mesh::boxMesh({0, 0, 0}, {0.03, 0.03, 0.002}, {15, 15, 2});
-    for (int passes : {4, 8}) {
+    double exactAtEight = 0;
+    for (int passes : {4, 8, 16, 32}) {
         SolverOptions options;
         options.selectiveMassScaling = 5;
         options.reciprocalSmoothingPasses = passes;
@@ -207,6 +208,10 @@ TEST(ReciprocalMass, PointLoadMassBoundsTheExactOne)
         EXPECT_GT(bound, 5.0 * lumped);
         if (passes == 4) {
             EXPECT_NEAR(bound, exact, 1e-12 * exact);   // (S^4)_ii is the p = 4 value itself
+        }
+        if (passes == 8) exactAtEight = exact;
+        if (passes == 16) {
+            EXPECT_NEAR(bound, exactAtEight, 1e-12 * exact);   // (S^8)_ii, the p = 8 value
         }
     }
 }

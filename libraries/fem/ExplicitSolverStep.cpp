@@ -589,6 +589,9 @@ void ExplicitSolver::restoreState(const SolverState& state)
                                   state.calibrationModel == modelFingerprint();
     calibratedCriticalStep_ = calibrationHolds ? state.calibratedCriticalStep : 0;
     calibrationElementEstimate_ = calibrationHolds ? state.calibrationElementEstimate : 0;
+    // Momenta saved for another model may be another mass's (another scaling, or the board's
+    // momenta where this mass keeps none): the first step computes them from the velocities.
+    if (state.calibrationModel != 0 && state.calibrationModel != modelFingerprint()) state_.momentum = NodalVectors();
     // The residual windows belong to the state replaced: the next mark starts them from this one
     // (a window marked before the restore, with the old state's momenta and no M dx since, read a
     // mean residual too small until its second mark).

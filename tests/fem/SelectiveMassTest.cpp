@@ -358,6 +358,25 @@ TEST(ReciprocalMass, WholeElementMeansAddTranslationalMassBesideABoard)
     }
 }
 
+// A restart with the board's motion in the mass: the board's momenta are part of the state (the
+// momentum entries of two of its tied nodes), so a fresh solver restored from a saved state takes
+// the uninterrupted run's steps bit for bit.
+TEST(ReciprocalMass, BoardMotionRestartContinuesIdentically)
+{
+    ExplicitSolver solver = thinColumnBeam(4, Means::withBoardMotion, true);
+    const double dt = solver.stableTimeStep();
+    for (int n = 0; n < 300; ++n) solver.step(dt);
+    const SolverState saved = solver.saveState();
+    for (int n = 0; n < 300; ++n) solver.step(dt);
+    ExplicitSolver restarted = thinColumnBeam(4, Means::withBoardMotion, true);
+    restarted.restoreState(saved);
+    for (int n = 0; n < 300; ++n) restarted.step(dt);
+    EXPECT_TRUE(restarted.positions().x == solver.positions().x && restarted.positions().y == solver.positions().y);
+    EXPECT_EQ(restarted.energy().kinetic, solver.energy().kinetic);
+    EXPECT_EQ(restarted.rigidBody(0).angularVelocity, solver.rigidBody(0).angularVelocity);
+    EXPECT_GT(solver.rigidBody(0).velocity.norm(), 0.0) << "the board must move for the test to mean anything";
+}
+
 // Per method, measured (the references of the tolerances): the step gain on the coarse beam
 // (consistent 3.12, reciprocal 2.60 for 4 x the smallest element's step asked: the assembled
 // mesh gains less than the element), the worst balance error at 0.9 of it (0.0068, 0.0013) and

@@ -181,6 +181,8 @@ public:
     const ReciprocalMass* reciprocalMass() const;
     bool massIsScaled() const { return !selectiveBeta_.empty(); }
     // M v with the scaled mass (a product, or for the reciprocal mass a solve); the lumped m v without.
+    // With the bodies' motions in the reciprocal mass the bodies move at their state's velocities,
+    // and their momenta come back in the entries of their first two tied nodes.
     void momentumOf(const NodalVectors& velocity, NodalVectors& momentum) const;
     // Mean conjugate-gradient iterations per step of the consistent mass's solve (0 otherwise).
     double meanMassSolveIterations() const { return massSolves_ ? double(massSolveIterations_) / double(massSolves_) : 0.0; }

@@ -242,9 +242,9 @@ ExplicitSolver suddenlyLoadedBeam(double factor, Method method)
 // translations, only partly slowed, and set the step once the thin cells are slowed; over the
 // whole element they are slowed as the deformation of the cells beside them they are.
 // With the board's six motions in the mass (Means::withBoardMotion) the layer beside the board is
-// slowed too, but the board's own mass is an element of its own that no mean smooths, and on this
-// light board (1.2 g, a fifth of a column of the beam) the board moving against the thin cell sets
-// the step. References: the bound sqrt(1 + beta) = 4, and the central-difference limit (stable at
+// slowed too, but the gain is less on this light board (1.2 g, a fifth of a column of the beam):
+// the board's own mass, an element of its own that no mean smooths, moving against the thin cell
+// is the likely limit (not checked). References: the bound sqrt(1 + beta) = 4, and the central-difference limit (stable at
 // 0.9 of the calibrated step under a sudden load, stopped at 1.2 of it). Measured: gains over the
 // lumped step of 1.40 over the free mass, 2.46 over the whole element and 1.85 with the board's
 // motion; the worst balance error at 0.9 of it 2.3e-4, and 0.011 with the board's motion, whose

@@ -153,7 +153,8 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
             // the angular one by the moment without the gyroscopic part (d(J w)/dt = moment).
             const std::size_t entry = reciprocalMass()->bodyEntry(b);
             const auto [linearSlot, angularSlot] = bodyMomentumNodes(b);
-            const auto [load, moment] = bodyLoad(b);
+            const Eigen::Vector3d& load = force;   // bodyLoad(b), summed above
+            const Eigen::Vector3d& moment = torque;
             const Eigen::Vector3d oldMomentum = state_.momentum[linearSlot], oldAngularMomentum = state_.momentum[angularSlot];
             s.velocity = ((1 - damp) * s.velocity + dtAverage * generalizedAcceleration_[entry]) / (1 + damp);
             s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * generalizedAcceleration_[entry + 1]) / (1 + damp);
@@ -172,8 +173,7 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
             continue;
         }
         s.velocity = ((1 - damp) * s.velocity + dtAverage * force / body.mass) / (1 + damp);
-        const Eigen::Vector3d gyroscopic = s.angularVelocity.cross(inertiaWorld * s.angularVelocity);
-        s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopic)) / (1 + damp);
+        s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * inertiaWorld.inverse() * (torque - gyroscopicMoment(b))) / (1 + damp);
         const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;
         const Eigen::Vector3d wBefore = first ? (2.0 * oldAngular - s.angularVelocity).eval() : oldAngular;
         kineticAtStep += 0.5 * body.mass * vBefore.dot(s.velocity) + 0.5 * wBefore.dot(inertiaWorld * s.angularVelocity);

@@ -12,6 +12,8 @@
 #   - a study that names no chamber refuses -fill and -packings, and a fraction outside (0, 0.64]
 #     or a packing count that is not a whole number from 1 to 99 is refused, each with a non-zero
 #     exit and a message naming the option;
+#   - an unknown option is refused with the list of valid ones, less those the study refuses
+#     itself (studyRefusedOptions: meshPairs' -fill and -slurm);
 #   - -slurm (the length study at full resolution): sets up the 12 variants and writes
 #     sweep/sweep.slurm, a job array of 12 tasks that is valid bash and equal to the one in the
 #     tutorial (tutorials/studies/length/sweep.slurm), runs no variant and exits 0 saying how to
@@ -91,6 +93,15 @@ studyFixedReading=
 studyFillChambers=
 refused "-fill in a study without chambers to fill" "-fill: this study keeps the template's fill" -fill 0.5
 refused "-packings in a study without chambers to fill" "-packings: this study keeps the template's packing" -packings 2
+studyFillChambers="chamber1 chamber2"
+studyRefusedOptions="-fill -slurm"
+out=$( (studyOptions -bogus) 2>&1 ) && fail "-bogus: accepted"
+grep -q -- "valid: -study .* -collect -reading R -packings N -help$" <<< "$out" || fail "-bogus with -fill and -slurm refused: the valid list is: $out"
+studyRefusedOptions=
+out=$( (studyOptions -bogus) 2>&1 ) && fail "-bogus: accepted"
+grep -q -- "-collect -slurm -reading R -fill PHI -packings N -help$" <<< "$out" || fail "-bogus: the valid list is: $out"
+studyFillChambers=
+echo "ok    an unknown option lists the valid ones, without those the study refuses (studyRefusedOptions)"
 
 rm -rf "$work" && mkdir -p "$work" && cp -r "$project/tutorials/studies/length" "$work/"
 out=$(cd "$work/length" && env -u SOFTGRAIN_TEST ./Allrun -slurm 2>&1) || fail "length -slurm: exit $?: $out"

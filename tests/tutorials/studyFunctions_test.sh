@@ -110,7 +110,7 @@ bash -n "$work/length/sweep/sweep.slurm" || fail "length -slurm: sweep.slurm is 
 grep -q "^#SBATCH --array=1-12$" "$work/length/sweep/sweep.slurm" || fail "length -slurm: not an array of 12 tasks"
 diff "$project/tutorials/studies/length/sweep.slurm" "$work/length/sweep/sweep.slurm" ||
     fail "length -slurm: the script differs from the tutorial's sweep.slurm (regenerate it: ./Allrun -slurm)"
-[ "$(cat "$work/length/sweep/variants" | tr '\n' ' ')" = "L28 L48 L88 L128 L168 L208 L248 L288 L328 L368 L408 L448 " ] ||
+[ "$(cat "$work/length/sweep/variants" | tr '\n' ' ')" = "L448 L408 L368 L328 L288 L248 L208 L168 L128 L88 L48 L28 " ] ||
     fail "length -slurm: variants $(cat "$work/length/sweep/variants" | tr '\n' ' ')"
 [ "$(setDict -quiet -case "$work/length/sweep/L448" -dict system/gripperMeshDict -entry L)" = 0.448 ] || fail "length -slurm: L448 not set up"
 ls "$work"/length/sweep/*/log.demFemSolver 2> /dev/null && fail "length -slurm: a variant ran"

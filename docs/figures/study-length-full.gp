@@ -11,7 +11,7 @@ set bmargin 8
 set xrange [0:470]   # the 448 mm points clear of the border
 set title 'the tip angle'
 set ylabel 'angle [deg]'
-set yrange [0:80]
+set yrange [0:*]
 plot 'study-data/length-full.dat' using 1:5 with linespoints lw 2 pt 7 lc rgb '#9400d3' title 'phi_board, full resolution', \
      'study-data/length.dat' using 1:2 with linespoints lw 1 pt 5 dt 2 lc rgb '#009e73' title 'phi_max, study resolution (earlier settings)'
 set title 'the bender beside it, and the tip displacement'

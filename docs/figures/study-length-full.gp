@@ -19,6 +19,7 @@ set yrange [0:*]
 set ylabel 'angle [deg]'
 set y2label 'tip displacement -delta_x [mm]'
 set y2tics
+set y2range [0:*]
 set ytics nomirror
 plot 'study-data/length-full.dat' using 1:10 with linespoints lw 1 pt 9 dt 3 lc rgb '#e69f00' title 'bender (Eqs. 1-5) from the run''s J1, J2', \
      'study-data/length-full.dat' using 1:5 with linespoints lw 2 pt 7 lc rgb '#9400d3' title 'phi_board, full resolution', \

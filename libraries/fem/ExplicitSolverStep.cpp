@@ -121,18 +121,17 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
         RigidBodyState& s = state_.rigidBodies[b];
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
         Eigen::Vector3d applied = Eigen::Vector3d::Zero();
-        for (auto n : body.nodes) {
-            const Eigen::Vector3d f = externalForce_[n] - internalForce_[n];
-            force += f;
-            applied += externalForce_[n];
-            torque += (state_.position[n] - s.centre).cross(f);
-        }
-        // Underwood's quotient, rigid-body part: increment times change of the internal force.
         Eigen::Vector3d internalForce = Eigen::Vector3d::Zero(), internalTorque = Eigen::Vector3d::Zero();
         for (auto n : body.nodes) {
+            const Eigen::Vector3d f = externalForce_[n] - internalForce_[n];
+            const Eigen::Vector3d arm = state_.position[n] - s.centre;
+            force += f;
+            applied += externalForce_[n];
+            torque += arm.cross(f);
             internalForce += internalForce_[n];
-            internalTorque += (state_.position[n] - s.centre).cross(internalForce_[n]);
+            internalTorque += arm.cross(internalForce_[n]);
         }
+        // Underwood's quotient, rigid-body part: increment times change of the internal force.
         if (!first) {
             const Eigen::Vector3d move = state_.previousStep * s.velocity, turn = state_.previousStep * s.angularVelocity;
             bodyStiffnessQuotient_ += move.dot(internalForce - s.previousInternalForce) + turn.dot(internalTorque - s.previousInternalTorque);
@@ -153,13 +152,11 @@ double ExplicitSolver::advanceRigidBodies(double dtAverage, double dt, bool firs
             // the angular one by the moment without the gyroscopic part (d(J w)/dt = moment).
             const std::size_t entry = reciprocalMass()->bodyEntry(b);
             const auto [linearSlot, angularSlot] = bodyMomentumNodes(b);
-            const Eigen::Vector3d& load = force;   // bodyLoad(b), summed above
-            const Eigen::Vector3d& moment = torque;
             const Eigen::Vector3d oldMomentum = state_.momentum[linearSlot], oldAngularMomentum = state_.momentum[angularSlot];
             s.velocity = ((1 - damp) * s.velocity + dtAverage * generalizedAcceleration_[entry]) / (1 + damp);
             s.angularVelocity = ((1 - damp) * s.angularVelocity + dtAverage * generalizedAcceleration_[entry + 1]) / (1 + damp);
-            const Eigen::Vector3d momentum = ((1 - damp) * oldMomentum + dtAverage * load) / (1 + damp);
-            const Eigen::Vector3d angularMomentum = ((1 - damp) * oldAngularMomentum + dtAverage * moment) / (1 + damp);
+            const Eigen::Vector3d momentum = ((1 - damp) * oldMomentum + dtAverage * force) / (1 + damp);
+            const Eigen::Vector3d angularMomentum = ((1 - damp) * oldAngularMomentum + dtAverage * torque) / (1 + damp);
             state_.momentum.set(linearSlot, momentum);
             state_.momentum.set(angularSlot, angularMomentum);
             const Eigen::Vector3d vBefore = first ? (2.0 * oldVelocity - s.velocity).eval() : oldVelocity;

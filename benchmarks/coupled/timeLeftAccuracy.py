@@ -24,12 +24,17 @@ def fail(message):
     sys.exit(f"timeLeftAccuracy: {message}")
 
 
-def end_time(case):
-    path = f"{case}/system/controlDict"
+def read(path):
     try:
-        text = open(path).read()
+        with open(path) as f:
+            return f.read()
     except OSError as e:
         fail(f"{path}: {e.strerror}")
+
+
+def end_time(case):
+    path = f"{case}/system/controlDict"
+    text = read(path)
     m = re.search(r"^\s*endTime\s+([0-9.eE+-]+)\s*;", text, re.M)
     if not m:
         fail(f"{path}: no endTime entry (expected 'endTime <seconds>;')")
@@ -38,10 +43,7 @@ def end_time(case):
 
 def progress_lines(case):
     path = f"{case}/log.demFemSolver"
-    try:
-        text = open(path).read()
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
+    text = read(path)
     m = re.search(r"^End: t = .* in ([0-9.]+) (s|min|h) wall time", text, re.M)
     if not m:
         fail(f"{path}: no 'End: ... wall time' line: the run did not finish")

@@ -9,8 +9,8 @@
 #               selectiveMassBesideConstraints B; } (the shrinkage finger's default: 7 8 lumped);
 # both with femSafetyFactor S, subCycles auto and the studies' damping for T
 # (50 x 0.25 s / T 1/s on the membrane). Prints per run the FEM steps to endTime and in all, the
-# CPU seconds, how it ended, and phi_board, delta_x, J1, J2 at endTime; then the differences and
-# the ratio of FEM steps.
+# CPU seconds, how it ended, and phi_board, delta_x, J1, J2 at the first write at or after
+# endTime; then the differences and the ratio of FEM steps.
 #
 #   benchmarks/coupled/pneumaticSelectiveMass.sh [L_m [ELEMENT_m [T_s [F [P [B [S]]]]]]]
 #       (defaults 0.288 0.004 1.497 7 8 lumped 0.7: the 288 mm finger at study resolution, its T(L))
@@ -22,7 +22,8 @@ L=${1:-0.288} size=${2:-0.004} T=${3:-1.497} factor=${4:-7} passes=${5:-8} besid
 . "${SOFTGRAIN_ETC:?source etc/bashrc first}/RunFunctions"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-read -r endTime writeInterval damping < <(awk -v t="$T" 'BEGIN { printf "%.6g %.6g %.4g\n", 1.2 * t, 0.4 * t, 50 * 0.25 / t }')
+# endTime, writes and damping rounded as the studies' variants have them (StudyFunctions, resolutionColumns).
+read -r endTime writeInterval damping < <(awk -v t="$T" 'BEGIN { printf "%.4g %.4g %.4g\n", 1.2 * t, 0.4 * t, 50 * 0.25 / t }')
 
 # 1. The case, meshed once.
 base="$work/base"
@@ -39,7 +40,8 @@ cp -r "$SOFTGRAIN_PROJECT/tutorials/pneumatic/dualChamber" "$base"
 ) || exit 1
 
 # 2. The two runs. A run the solver stops (its checks) still has its time directories up to
-# the stop: the comparison is at endTime, before the equilibrium hold.
+# the stop: the comparison is at the first write at or after endTime, the same simulated time in
+# both runs, before or at the start of the equilibrium hold.
 for method in lumped reciprocal; do
     c="$work/$method"
     cp -r "$base" "$c"
@@ -56,10 +58,10 @@ for method in lumped reciprocal; do
 done
 
 # 3. The table.
-row() { # FILE COLUMN: the value in the row of time endTime
-    awk -v t="$endTime" -v k="$2" '!/^#/ && ($1 - t < 1e-9 * t) && (t - $1 < 1e-9 * t) { v = $k } END { print (v == "" ? "NaN" : v) }' "$1"
+row() { # FILE COLUMN: the value in the first row at or after endTime
+    awk -v t="$endTime" -v k="$2" '!/^#/ && v == "" && $1 >= t * (1 - 1e-9) { v = $k } END { print (v == "" ? "NaN" : v) }' "$1"
 }
-echo "pneumatic finger L = $L m, elements $size m, T = $T s (endTime $endTime s): lumped against selective x$factor, $passes passes, $beside beside the constraints"
+echo "pneumatic finger L = $L m, elements $size m, T = $T s (endTime $endTime s, writes every $writeInterval s): lumped against selective x$factor, $passes passes, $beside beside the constraints"
 printf "%-10s %10s %10s %8s %-44s %10s %10s %9s %9s\n" method femSteps@end femSteps cpu[s] end phi_board delta_x[mm] J1 J2
 for method in lumped reciprocal; do
     c="$work/$method"
@@ -67,10 +69,11 @@ for method in lumped reciprocal; do
     total=$(sed -n 's/^End: t = .* after \([0-9]*\) FEM.*/\1/p' "$c/log.demFemSolver")
     ending=$(grep -o 'in equilibrium (tolerance [^)]*)\|NOT in equilibrium\|SIMULATION FAILED at t = [0-9.e+-]* s' "$c/log.demFemSolver" | tail -1)
     tip=$(ls "$c"/postProcessing/tipDisplacement/*/tipDisplacement.dat) vol=$(ls "$c"/postProcessing/chamberVolume/*/chamberVolume.dat)
-    printf "%-10s %10s %10s %8s %-44s %10s %10s %9s %9s\n" "$method" "${planned:-NaN}" "${total:-stopped}" "$(cat "$c/cpu.txt" | tail -1)" "$ending" \
+    printf "%-10s %10s %10s %8s %-44s %10s %10s %9s %9s\n" "$method" "${planned:-NaN}" "${total:-stopped}" "$(tail -1 "$c/cpu.txt")" "$ending" \
         $(awk -v p="$(row "$tip" 7)" -v x="$(row "$tip" 2)" -v j1="$(row "$vol" 4)" -v j2="$(row "$vol" 5)" \
               'BEGIN { printf "%.4f %.4f %.5f %.5f", p, 1000 * x, j1, j2 }')
 done | tee "$work/table"
-awk 'NR == 1 { for (k = 2; k <= NF; ++k) a[k] = $k; next }
-     { printf "reciprocal - lumped at endTime: phi_board %+.4f deg, delta_x %+.3f %%, J1 %+.2e, J2 %+.2e; FEM steps to endTime %.2f times fewer\n",
-              $(NF - 3) - a[NF - 3], 100 * ($(NF - 2) - a[NF - 2]) / a[NF - 2], $(NF - 1) - a[NF - 1], $NF - a[NF], a[2] / $2 }' "$work/table"
+# The columns counted from the end: the "end" column has a different number of words per run.
+awk 'NR == 1 { steps = $2; phi = $(NF - 3); dx = $(NF - 2); j1 = $(NF - 1); j2 = $NF; next }
+     { printf "reciprocal - lumped at that write: phi_board %+.4f deg, delta_x %+.3f %%, J1 %+.2e, J2 %+.2e; FEM steps to endTime %.2f times fewer\n",
+              $(NF - 3) - phi, 100 * ($(NF - 2) - dx) / dx, $(NF - 1) - j1, $NF - j2, steps / $2 }' "$work/table"

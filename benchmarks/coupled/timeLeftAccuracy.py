@@ -13,6 +13,7 @@ from its "End:" line, spread evenly over its lines). On the 448 mm run this put 
 min after the line at 17 %, which the clock, read while it ran, put at 74 min.
 """
 import re
+import subprocess
 import sys
 
 FRACTIONS = (0.05, 0.10, 0.17, 0.30, 0.50, 0.70, 0.90)
@@ -33,12 +34,15 @@ def read(path):
 
 
 def end_time(case):
-    path = f"{case}/system/controlDict"
-    text = read(path)
-    m = re.search(r"^\s*endTime\s+([0-9.eE+-]+)\s*;", text, re.M)
-    if not m:
-        fail(f"{path}: no endTime entry (expected 'endTime <seconds>;')")
-    return float(m.group(1))
+    # The project's own dictionary reader (setDict: on PATH after . etc/bashrc), not a second parser.
+    try:
+        run = subprocess.run(["setDict", "-quiet", "-case", case, "-dict", "system/controlDict", "-entry", "endTime"],
+                             capture_output=True, text=True)
+    except OSError as e:
+        fail(f"setDict: {e.strerror} (source etc/bashrc first)")
+    if run.returncode != 0:
+        fail(run.stderr.strip() or f"{case}/system/controlDict: setDict failed")
+    return float(run.stdout)
 
 
 def progress_lines(case):

@@ -11,6 +11,9 @@ set_tests_properties(wallContactStep PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRA
 # demFemSolver's equilibrium report: a run stopped during the actuation ramp is not in equilibrium.
 add_test(NAME equilibriumReport COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/equilibriumReport_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/equilibriumReport)
 set_tests_properties(equilibriumReport PROPERTIES TIMEOUT 300 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")
+# demFemSolver warns when the membrane's motion does not die out in the hold (the vacuum finger at a long coupling interval).
+add_test(NAME heldRinging COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/heldRinging_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/heldRinging)
+set_tests_properties(heldRinging PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")
 # setDict sets a value in the file's own text (comments kept), or says it rewrote the file.
 add_test(NAME setDict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setDict_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/setDict)
 set_tests_properties(setDict PROPERTIES TIMEOUT 60 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;fast")

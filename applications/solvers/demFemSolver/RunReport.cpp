@@ -81,6 +81,10 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                 "E_kin/E_int %.3g: %s (tolerance %g)\n",
                 solver.time(), final.membraneResidual, final.particleResidual, final.kineticToInternal(),
                 balanced ? "in equilibrium" : "NOT in equilibrium", equilibrium.tolerance);
+    const auto& ringing = loop.ringingInHold();
+    if (ringing.windows > 0)
+        std::printf("Membrane kinetic energy after endTime: %.3g J averaged over its first equilibrium window, %.3g J over its last (%d windows)\n",
+                    ringing.firstWindowKinetic, ringing.lastWindowKinetic, ringing.windows);
     if (!balanced) {
         const bool midRamp = solver.time() < settings.actuation.actuationTime;
         std::printf("Warning: not in equilibrium at the end: %s. Its results are a snapshot of a moving finger, not a quasi-static answer; %s\n",
@@ -89,13 +93,22 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                     midRamp ? "run to the end of the actuation (endTime >= actuationTime)"
                             : "hold it longer (controlDict equilibrium { hold yes; maxHoldTime ...; }) or damp its first mode closer to critical (quasiStatic/membraneDamping and particleDamping together: docs/model.md)");
         // A quarter of the checks: one negative product can be a reversal of slow motion.
-        const auto& ringing = loop.ringingInHold();
         if (ringing.checks > 0 && 4 * ringing.negativeKinetic >= ringing.checks)
             std::printf("Warning: the membrane rings at its stability limit: its kinetic energy (the product of its half-step velocities) was negative "
                         "at %lld of %lld health checks after endTime, so its motion reverses from step to step. Such a mode is not damped out "
                         "while the particles' stiff contacts feed it and keeps the residual up; a smaller timeStep/femSafetyFactor lets it decay "
                         "(docs/model.md, \"Equilibrium\")\n",
                         static_cast<long long>(ringing.negativeKinetic), static_cast<long long>(ringing.checks));
+        // Damping removes the membrane's motion under a held load (at 50 1/s by e^-4 over 0.08 s):
+        // at least half of it left after two more windows is fed, not decaying.
+        if (ringing.windows >= 3 && ringing.lastWindowKinetic >= 0.5 * ringing.firstWindowKinetic)
+            std::printf("Warning: the membrane's motion does not die out under the held load: its kinetic energy averaged %.3g J over the first "
+                        "equilibrium window after endTime and %.3g J over the last (%d windows), where the damping would take it away. "
+                        "Something feeds a mode; first suspect the coupling interval, %d DEM sub-steps per FEM step, over which the particles "
+                        "meet the membrane as a wall held still: on the vacuum finger (a membrane sucked onto a jammed bed) the 58 to 63 "
+                        "sub-steps of subCycles auto with selective mass scaling fed such a mode, and 32 let it decay; set fewer "
+                        "timeStep/subCycles (docs/stabilityMap.md, \"Selective mass scaling on the other drives\")\n",
+                        ringing.firstWindowKinetic, ringing.lastWindowKinetic, ringing.windows, steps.subCycles);
     } else if (loop.heldToEquilibrium()) {
         std::printf("Equilibrium reached %g s after endTime (held)\n", solver.time() - settings.control.endTime);
     }

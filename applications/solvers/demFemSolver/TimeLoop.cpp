@@ -62,16 +62,19 @@ TimeLoop::Outcome TimeLoop::run()
                 // Windows of whole kWindowCycles intervals (the residuals average over one or
                 // two), and the hold decided only there: progress lines come at wall-clock
                 // times, and a restarted run must end where the uninterrupted one does.
-                if (solver_.cycles() % kWindowCycles == 0) {
-                    solver_.markEquilibriumWindow();
-                    if (reached(endTime_)) held_ = d;
-                }
-                deepest_.overlap = std::max(deepest_.overlap, d.largestOverlapFraction);
-                deepest_.wall = std::max(deepest_.wall, d.largestWallOverlap);
                 if (reached(endTime_)) {
                     ++ringing_.checks;
                     if (d.femKinetic < 0) ++ringing_.negativeKinetic;
+                    windowKineticSum_ += std::max(0.0, d.femKinetic);
+                    ++windowChecks_;
                 }
+                if (solver_.cycles() % kWindowCycles == 0) {
+                    solver_.markEquilibriumWindow();
+                    if (reached(endTime_)) held_ = d;
+                    closeKineticWindow();
+                }
+                deepest_.overlap = std::max(deepest_.overlap, d.largestOverlapFraction);
+                deepest_.wall = std::max(deepest_.wall, d.largestWallOverlap);
                 if (writeNow || progressNow) printProgress(d, writeNow, now);
             }
             if (writeNow) {
@@ -104,10 +107,20 @@ TimeLoop::Outcome TimeLoop::run()
                      case_.latestTime() ? case_.latestTime()->name.c_str() : "none");
         return Outcome::failed;
     }
+    closeKineticWindow();   // the checks since the last window's end: the latest motion
     history_.record(solver_);
     history_.write();
     if (solver_.time() > lastWritten_) writeTimeDirectory(case_, solver_);
     return Outcome::finished;
+}
+
+void TimeLoop::closeKineticWindow()
+{
+    if (windowChecks_ == 0) return;
+    ringing_.lastWindowKinetic = windowKineticSum_ / windowChecks_;
+    if (ringing_.windows++ == 0) ringing_.firstWindowKinetic = ringing_.lastWindowKinetic;
+    windowKineticSum_ = 0;
+    windowChecks_ = 0;
 }
 
 void TimeLoop::printProgress(const coupling::Diagnostics& d, bool writeNow, std::chrono::steady_clock::time_point now)

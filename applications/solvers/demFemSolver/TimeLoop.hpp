@@ -49,13 +49,21 @@ public:
     // product of its half-step velocities, ExplicitSolver) was negative: its motion then reverses
     // from one step to the next, a mode at the stability limit ringing, which no damping of the
     // hold removes while something (the particles' stiff contacts) keeps feeding it.
+    // Also the membrane's mean kinetic energy over the first and the latest equilibrium window
+    // after endTime (the latest: the checks since the last window's end, at the run's end):
+    // under the held load the damping takes it away, so one that has not fallen from the first
+    // window to the last is being fed (a mode the coupling drives).
     struct Ringing {
         std::int64_t checks = 0, negativeKinetic = 0;
+        int windows = 0;   // equilibrium windows ended after endTime
+        double firstWindowKinetic = 0, lastWindowKinetic = 0;   // J
     };
     [[nodiscard]] const Ringing& ringingInHold() const { return ringing_; }
 
 private:
     bool reached(double t) const;
+    // Ends a window of the membrane's kinetic energy after endTime (ringing_), if it has checks.
+    void closeKineticWindow();
     void printProgress(const coupling::Diagnostics& d, bool writeNow, std::chrono::steady_clock::time_point now);
 
     const core::Case& case_;
@@ -74,6 +82,8 @@ private:
     bool heldToEquilibrium_ = false;
     Deepest deepest_;
     Ringing ringing_;
+    double windowKineticSum_ = 0;   // the membrane's kinetic energy summed over this window's checks after endTime
+    int windowChecks_ = 0;
 };
 
 } // namespace softgrain::solvers

@@ -99,7 +99,7 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                         "while the particles' stiff contacts feed it and keeps the residual up; a smaller timeStep/femSafetyFactor lets it decay "
                         "(docs/model.md, \"Equilibrium\")\n",
                         static_cast<long long>(ringing.negativeKinetic), static_cast<long long>(ringing.checks));
-        // Damping removes the membrane's motion under a held load (at 50 1/s by e^-4 over 0.08 s):
+        // Damping removes the membrane's motion under a held load (50 1/s leaves e^-4 of it after 0.08 s):
         // at least half of it left after two more windows is fed, not decaying.
         if (ringing.windows >= 3 && ringing.lastWindowKinetic >= 0.5 * ringing.firstWindowKinetic)
             std::printf("Warning: the membrane's motion does not die out under the held load: its kinetic energy averaged %.3g J over the first "

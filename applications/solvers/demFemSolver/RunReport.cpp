@@ -82,7 +82,7 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                 solver.time(), final.membraneResidual, final.particleResidual, final.kineticToInternal(),
                 balanced ? "in equilibrium" : "NOT in equilibrium", equilibrium.tolerance);
     const auto& ringing = loop.ringingInHold();
-    if (ringing.windows > 0)
+    if (holdsForEquilibrium(settings) && ringing.windows > 0)
         std::printf("Membrane kinetic energy after endTime: %.3g J averaged over its first equilibrium window, %.3g J over its last (%d windows)\n",
                     ringing.firstWindowKinetic, ringing.lastWindowKinetic, ringing.windows);
     if (!balanced) {

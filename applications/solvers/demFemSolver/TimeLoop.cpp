@@ -59,15 +59,15 @@ TimeLoop::Outcome TimeLoop::run()
             if (writeNow || progressNow || solver_.cycles() % 200 == 0) {
                 const auto d = solver_.diagnostics();
                 solver_.checkHealth(d);
-                // Windows of whole kWindowCycles intervals (the residuals average over one or
-                // two), and the hold decided only there: progress lines come at wall-clock
-                // times, and a restarted run must end where the uninterrupted one does.
                 if (reached(endTime_)) {
                     ++ringing_.checks;
                     if (d.femKinetic < 0) ++ringing_.negativeKinetic;
                     windowKineticSum_ += std::max(0.0, d.femKinetic);
                     ++windowChecks_;
                 }
+                // Windows of whole kWindowCycles intervals (the residuals average over one or
+                // two), and the hold decided only there: progress lines come at wall-clock
+                // times, and a restarted run must end where the uninterrupted one does.
                 if (solver_.cycles() % kWindowCycles == 0) {
                     solver_.markEquilibriumWindow();
                     if (reached(endTime_)) held_ = d;

@@ -3,7 +3,7 @@
 # shortened vacuum finger (48 mm, 4 mm elements, -8 kPa over 50 ms, then held for 0.25 s) with
 # selective mass scaling x7: at subCycles auto (65 DEM sub-steps per FEM step, 58 once the membrane's step falls) the membrane sucked
 # onto the jammed bed is fed a mode through the long coupling interval, its kinetic energy stays
-# (4.0e-6 J over the hold's first window, 3.2e-6 J over its last) and the run ends NOT in
+# (2.7e-6 J over the hold's first window, 3.5e-6 J over its last) and the run ends NOT in
 # equilibrium with the warning; at 32 sub-steps the same finger comes to rest (the kinetic energy
 # falls to 4e-10 J) and the warning is not given (docs/stabilityMap.md, "Selective mass scaling
 # on the other drives").

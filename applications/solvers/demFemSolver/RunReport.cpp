@@ -104,11 +104,14 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
         if (ringing.windows >= 3 && ringing.lastWindowKinetic >= 0.5 * ringing.firstWindowKinetic)
             std::printf("Warning: the membrane's motion does not die out under the held load: its kinetic energy averaged %.3g J over the first "
                         "equilibrium window after endTime and %.3g J over the last (%d windows), where the damping would take it away. "
-                        "Something feeds a mode; first suspect the coupling interval, %d DEM sub-steps per FEM step, over which the particles "
-                        "meet the membrane as a wall held still: on the vacuum finger (a membrane sucked onto a jammed bed) the 58 to 63 "
-                        "sub-steps of subCycles auto with selective mass scaling fed such a mode, and 32 let it decay; set fewer "
-                        "timeStep/subCycles (docs/stabilityMap.md, \"Selective mass scaling on the other drives\")\n",
-                        ringing.firstWindowKinetic, ringing.lastWindowKinetic, ringing.windows, steps.subCycles);
+                        "Something feeds a mode%s\n",
+                        ringing.firstWindowKinetic, ringing.lastWindowKinetic, ringing.windows,
+                        settings.control.quasiStatic.selectiveMassScaling > 1
+                            ? ". On the vacuum finger (a membrane sucked onto a jammed bed) it came with selective mass scaling: at -8 kPa over the "
+                              "coupling interval of subCycles auto (58 to 63 DEM sub-steps per FEM step; 32 let it decay), at -2 kPa at 13 and 32 "
+                              "sub-steps too, where the lumped mass (selectiveMassScaling 1) came to rest (docs/stabilityMap.md, \"Selective mass "
+                              "scaling on the other drives\")"
+                            : "; this check does not know which (docs/model.md, \"Equilibrium\")");
     } else if (loop.heldToEquilibrium()) {
         std::printf("Equilibrium reached %g s after endTime (held)\n", solver.time() - settings.control.endTime);
     }

@@ -62,8 +62,12 @@ TimeLoop::Outcome TimeLoop::run()
                 if (reached(endTime_)) {
                     ++ringing_.checks;
                     if (d.femKinetic < 0) ++ringing_.negativeKinetic;
-                    windowKineticSum_ += std::max(0.0, d.femKinetic);
-                    ++windowChecks_;
+                    // Only the checks every 200 cycles: those at progress lines come at wall-clock
+                    // times and would make the means depend on the machine's speed.
+                    if (solver_.cycles() % 200 == 0) {
+                        windowKineticSum_ += std::max(0.0, d.femKinetic);
+                        ++windowChecks_;
+                    }
                 }
                 // Windows of whole kWindowCycles intervals (the residuals average over one or
                 // two), and the hold decided only there: progress lines come at wall-clock

@@ -107,9 +107,8 @@ void reportEnd(const coupling::CaseSettings& settings, const coupling::CoupledSo
                         "Something feeds a mode%s\n",
                         ringing.firstWindowKinetic, ringing.lastWindowKinetic, ringing.windows,
                         settings.control.quasiStatic.selectiveMassScaling > 1
-                            ? ". On the vacuum finger (a membrane sucked onto a jammed bed) it came with selective mass scaling: at -8 kPa over the "
-                              "coupling interval of subCycles auto (58 to 63 DEM sub-steps per FEM step; 32 let it decay), at -2 kPa at 13 and 32 "
-                              "sub-steps too, where the lumped mass (selectiveMassScaling 1) came to rest (docs/stabilityMap.md, \"Selective mass "
+                            ? ". With selective mass scaling this was seen on a membrane sucked onto a jammed bed (the vacuum finger), where "
+                              "fewer timeStep/subCycles or selectiveMassScaling 1 let it come to rest (docs/stabilityMap.md, \"Selective mass "
                               "scaling on the other drives\")"
                             : "; this check does not know which (docs/model.md, \"Equilibrium\")");
     } else if (loop.heldToEquilibrium()) {

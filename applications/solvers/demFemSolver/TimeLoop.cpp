@@ -63,7 +63,8 @@ TimeLoop::Outcome TimeLoop::run()
                     ++ringing_.checks;
                     if (d.femKinetic < 0) ++ringing_.negativeKinetic;
                     // Only the checks every 200 cycles: those at progress lines come at wall-clock
-                    // times and would make the means depend on the machine's speed.
+                    // times and would make the means depend on the machine's speed. A negative
+                    // product (a reversal at the step limit, which the count above reports) adds none.
                     if (solver_.cycles() % 200 == 0) {
                         windowKineticSum_ += std::max(0.0, d.femKinetic);
                         ++windowChecks_;

@@ -31,7 +31,7 @@ TriangulatedWall::TriangulatedWall(std::vector<double> nodeX, std::vector<double
     builtX_ = x_;
     builtY_ = y_;
     builtZ_ = z_;
-    refreshPlanes();
+    nodesMoved();
 
     // Unique edges: sort (lower node, upper node, triangle, local edge) and number the runs.
     struct EdgeUse {
@@ -65,7 +65,7 @@ void TriangulatedWall::setNodePositions(std::span<const double> x, std::span<con
     std::copy(x.begin(), x.end(), x_.begin());
     std::copy(y.begin(), y.end(), y_.begin());
     std::copy(z.begin(), z.end(), z_.begin());
-    refreshPlanes();
+    nodesMoved();
 }
 
 void TriangulatedWall::refreshPlanes()
@@ -109,7 +109,7 @@ void TriangulatedWall::advance(double dt)
         y_[n] += dt * vy_[n];
         z_[n] += dt * vz_[n];
     }
-    refreshPlanes();
+    nodesMoved();
 }
 
 Vec3 TriangulatedWall::totalNodeForce() const
@@ -120,14 +120,23 @@ Vec3 TriangulatedWall::totalNodeForce() const
     return total;
 }
 
+void TriangulatedWall::nodesMoved()
+{
+    refreshPlanes();
+    displacementSinceBuild_.reset();
+}
+
 double TriangulatedWall::largestNodeDisplacementSinceBuild() const
 {
+    // Asked at every DEM step; a wall the coupling moves changes once per FE step.
+    if (displacementSinceBuild_) return *displacementSinceBuild_;
     double largest2 = 0.0;
     for (std::size_t n = 0; n < nodeCount(); ++n) {
         const double dx = x_[n] - builtX_[n], dy = y_[n] - builtY_[n], dz = z_[n] - builtZ_[n];
         largest2 = std::max(largest2, dx * dx + dy * dy + dz * dz);
     }
-    return std::sqrt(largest2);
+    displacementSinceBuild_ = std::sqrt(largest2);
+    return *displacementSinceBuild_;
 }
 
 void TriangulatedWall::rebuildCandidates(const ParticleData& particles, const CellGrid& grid, double skin)
@@ -172,6 +181,7 @@ void TriangulatedWall::rebuildCandidates(const ParticleData& particles, const Ce
     builtX_ = x_;
     builtY_ = y_;
     builtZ_ = z_;
+    displacementSinceBuild_ = 0.0;
 }
 
 WallFeature TriangulatedWall::featureOf(int triangle, int regionIndex) const

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -114,12 +115,14 @@ private:
     [[nodiscard]] bool edgeBoundsFaceContact(int edge, std::span<const WallContact> kept) const;
     [[nodiscard]] bool vertexOnKeptFeature(int node, std::span<const WallContact> kept) const;
     void refreshPlanes();
+    void nodesMoved();   // the planes refreshed, the displacement since the build forgotten
     void copyCandidatePlanes();
 
     std::vector<double> x_, y_, z_;
     std::vector<double> vx_, vy_, vz_;
     std::vector<double> inverseMass_; // 1 / node mass; empty: infinitely heavy
     std::vector<double> builtX_, builtY_, builtZ_;
+    mutable std::optional<double> displacementSinceBuild_;   // largestNodeDisplacementSinceBuild, until the nodes move
     std::vector<double> nodeFx_, nodeFy_, nodeFz_;
     std::vector<std::array<int, 3>> triangles_;
     std::vector<std::array<int, 3>> triangleEdges_; // edges AB, BC, CA of each triangle

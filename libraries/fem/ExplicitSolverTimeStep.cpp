@@ -26,7 +26,7 @@ double ExplicitSolver::elementTimeStepEstimate() const
 #pragma omp parallel for reduction(min : smallest) num_threads(threadCount()) if (n >= kParallelThreshold)
     for (std::int64_t e = 0; e < n; ++e) {
         const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
-        const double volume = uniformGradient(xe).volume;
+        const double volume = hexVolume(xe);
         const double length = volume / largestFaceArea(xe);
         // The wave speed at the current density: the element keeps its mass as its volume
         // changes. With the reference density, a membrane shrunk by eps = -0.3 had its step
@@ -48,7 +48,7 @@ ExplicitSolver::ElementHealth ExplicitSolver::mostCompressedElement() const
     worst.volumeRatio = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < mesh_.hexes.size(); ++e) {
         const Matrix38 xe = gather(state_.position, mesh_.hexes[e]);
-        const double ratio = uniformGradient(xe).volume / referenceVolume_[e];
+        const double ratio = hexVolume(xe) / referenceVolume_[e];
         if (ratio >= worst.volumeRatio) continue;
         worst.element = e;
         worst.volumeRatio = ratio;

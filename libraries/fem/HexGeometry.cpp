@@ -48,11 +48,32 @@ const std::array<Eigen::Vector3d, 8>& gaussPoints2x2x2()
     return points;
 }
 
+namespace {
+// d N / d xi at the 2x2x2 Gauss points, made once: the per-step volume of every cell
+// (hexVolume, for the stable step) would otherwise make them again.
+const std::array<Matrix38, 8>& naturalDerivativesAtGaussPoints()
+{
+    static const std::array<Matrix38, 8> derivatives = [] {
+        std::array<Matrix38, 8> dN;
+        for (int q = 0; q < 8; ++q) dN[q] = naturalDerivatives(gaussPoints2x2x2()[q]);
+        return dN;
+    }();
+    return derivatives;
+}
+} // namespace
+
+double hexVolume(const Matrix38& x)
+{
+    double volume = 0;
+    for (const Matrix38& dN : naturalDerivativesAtGaussPoints()) volume += Eigen::Matrix3d(x * dN.transpose()).determinant();
+    return volume;
+}
+
 GaussPointGradients gaussPointGradients(const Matrix38& X)
 {
     GaussPointGradients result;
     for (int q = 0; q < 8; ++q) {
-        const Matrix38 dN = naturalDerivatives(gaussPoints2x2x2()[q]);
+        const Matrix38& dN = naturalDerivativesAtGaussPoints()[q];
         const Eigen::Matrix3d jacobian = X * dN.transpose();   // dX/dxi
         const double detJ = jacobian.determinant();
         result.gradient[q] = jacobian.transpose().inverse() * dN;

@@ -42,6 +42,10 @@ struct GaussPointGradients {
 };
 GaussPointGradients gaussPointGradients(const Matrix38& X);
 
+// The element's volume, the sum of det J over the 2x2x2 Gauss points (exact for the trilinear
+// hexahedron), as uniformGradient gives it but without the gradients.
+double hexVolume(const Matrix38& x);
+
 // Hourglass base vectors h (xi*eta, eta*zeta, zeta*xi, xi*eta*zeta at the nodes) made orthogonal
 // to every linear field: gamma = h - (h . X_i) b_i (Flanagan & Belytschko 1981, eq. 34).
 Matrix48 hourglassVectors(const Matrix38& X, const Matrix38& uniformGradient);

@@ -33,6 +33,27 @@ struct NodeElementAdjacency {
             }
     }
 
+    // Per entry, in the order of the entries: share_e(node) of each of the node's elements, for
+    // gathers that walk the entries in order instead of looking each share up in its element.
+    std::vector<double> entryShares(std::span<const std::array<double, 8>> share) const
+    {
+        std::vector<double> shares(element.size());
+        for (std::size_t k = 0; k < element.size(); ++k) shares[k] = share[element[k]][local[k]];
+        return shares;
+    }
+
+    // sum over the node's elements e of share_e(node) * perElement[e], the shares from entryShares:
+    // the same sum in the same order as the gather below, with one element's three values together.
+    Eigen::Vector3d gather(std::size_t node, std::span<const double> entryShare, std::span<const std::array<double, 3>> perElement) const
+    {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (auto k = start[node]; k < start[node + 1]; ++k) {
+            const auto& value = perElement[element[k]];
+            sum += entryShare[k] * Eigen::Vector3d(value[0], value[1], value[2]);
+        }
+        return sum;
+    }
+
     // sum over the node's elements e of share_e(node) * perElement[e]
     Eigen::Vector3d gather(std::size_t node, std::span<const std::array<double, 8>> share, const NodalVectors& perElement) const
     {

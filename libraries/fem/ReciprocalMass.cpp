@@ -21,6 +21,7 @@ ReciprocalMass::ReciprocalMass(std::span<const mesh::Hex> hexes, std::vector<std
     if (share_.size() != nElements || free_.size() != nNodes)
         throw std::invalid_argument("ReciprocalMass: element shares and free components must match the mesh");
     if (!(beta_ >= 0) || passes_ < 1) throw std::invalid_argument("ReciprocalMass: beta must be >= 0 and the smoothing passes >= 1");
+    entryShare_ = adjacency_.entryShares(share_);
     inMeans_ = free_;
     if (means == Means::withBoardMotion) {
         bodies_ = std::move(bodies);
@@ -136,7 +137,7 @@ std::span<const double> ReciprocalMass::pointLoadMasses() const
 void ReciprocalMass::smooth(const NodalVectors& in, NodalVectors& out, int threads, std::span<const Eigen::Matrix3d> rotations) const
 {
     const std::size_t nElements = hexes_.size(), nNodes = lumped_.size();
-    if (mean_.size() != nElements) mean_ = NodalVectors(nElements);
+    if (mean_.size() != nElements) mean_.resize(nElements);
     // Each element's mean of the nodes in its means (over those or its whole mass), then each
     // free node's mass-weighted mean of those.
 #pragma omp parallel for schedule(static) num_threads(threads) if (nElements >= 4096)
@@ -150,13 +151,11 @@ void ReciprocalMass::smooth(const NodalVectors& in, NodalVectors& out, int threa
             sy += (f & 2u) ? d * in.y[n] : 0.0;
             sz += (f & 4u) ? d * in.z[n] : 0.0;
         }
-        mean_.x[e] = sx * meanWeight_[e][0];
-        mean_.y[e] = sy * meanWeight_[e][1];
-        mean_.z[e] = sz * meanWeight_[e][2];
+        mean_[e] = {sx * meanWeight_[e][0], sy * meanWeight_[e][1], sz * meanWeight_[e][2]};
     }
 #pragma omp parallel for schedule(static) num_threads(threads) if (nNodes >= 8192)
     for (std::int64_t i = 0; i < std::int64_t(nNodes); ++i) {
-        const Eigen::Vector3d g = adjacency_.gather(i, share_, mean_);
+        const Eigen::Vector3d g = adjacency_.gather(i, entryShare_, mean_);
         const double w = 1.0 / lumped_[i];
         const std::uint8_t f = free_[i];
         out.x[i] = (f & 1u) ? w * g.x() : in.x[i];
@@ -171,7 +170,7 @@ void ReciprocalMass::smooth(const NodalVectors& in, NodalVectors& out, int threa
         Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
         for (std::size_t k = 0; k < body.nodes.size(); ++k) {
             const auto n = body.nodes[k];
-            const Eigen::Vector3d excess = adjacency_.gather(n, share_, mean_) - lumped_[n] * in[n];
+            const Eigen::Vector3d excess = adjacency_.gather(n, entryShare_, mean_) - lumped_[n] * in[n];
             force += excess;
             moment += (rotations[b] * body.offsets[k]).cross(excess);
         }

@@ -105,7 +105,9 @@ private:
     NodeElementAdjacency adjacency_;
     double beta_;
     int passes_;
-    mutable NodalVectors mean_, scratchA_, scratchB_;
+    std::vector<double> entryShare_;   // adjacency_'s entries' shares, in its order
+    mutable std::vector<std::array<double, 3>> mean_;   // per element, the three components together (read by the gather)
+    mutable NodalVectors scratchA_, scratchB_;
 };
 
 } // namespace softgrain::fem

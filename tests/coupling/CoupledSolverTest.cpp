@@ -341,11 +341,13 @@ TEST(CoupledSolver, EqualFillDoesNotBendAndSwappedFillMirrors)
 // Restart: stop half way, write the complete state to files, read it into a new solver and go
 // on: the result equals the uninterrupted run's bit for bit (deterministic mode), and so do the
 // contact forces of the first step after the restart (no force jump from lost springs).
-TEST(CoupledSolver, RestartFromFilesContinuesBitForBit)
+void restartFromFilesContinuesBitForBit(double selectiveMassScaling)
 {
     const auto mesh = gripperMesh("restart", "L 0.048; elementSize 0.004;\n");
     auto s = baseSettings(0.5, 0.5, -0.1, 0.01);
     s.control.quasiStatic.membraneDamping = 50;
+    s.control.quasiStatic.selectiveMassScaling = selectiveMassScaling;
+    s.control.quasiStatic.reciprocalSmoothingPasses = 8;
     s.control.writeInterval = 0.001;
     mesh::GripperGeometry g;
     g.L = 0.048;
@@ -382,5 +384,11 @@ TEST(CoupledSolver, RestartFromFilesContinuesBitForBit)
     const auto& b = second.fem().rigidBody(*second.endBoard());
     EXPECT_EQ(a.centre, b.centre) << "tip moved to " << a.centre.transpose() << " uninterrupted, " << b.centre.transpose() << " restarted";
 }
+
+TEST(CoupledSolver, RestartFromFilesContinuesBitForBit) { restartFromFilesContinuesBitForBit(1); }
+
+// The same with the default's selective mass scaling (reciprocal, x7, 8 passes): the membrane's
+// momenta and the step's sums its window residual needs are part of the state.
+TEST(CoupledSolver, RestartWithSelectiveMassContinuesBitForBit) { restartFromFilesContinuesBitForBit(7); }
 
 } // namespace

@@ -61,6 +61,27 @@ std::unique_ptr<coupling::CoupledSolver> startSolver(const core::Case& theCase, 
     std::printf("Starting from time %s: %zu particles\n", start.name.c_str(), particles.size());
     std::vector<std::filesystem::path> inputs{theCase.system("controlDict"), theCase.constant("materialProperties"), theCase.constant("contactProperties"),
                                               theCase.constant("actuationProperties"), theCase.constant("membrane.msh"), particleFile};
+    if (start.value > 0) {
+        // A restart builds the solver from the bed at time 0 and then restores the time's whole
+        // state (dem.state holds every particle): what the solver takes from the particles it is
+        // built with is then the uninterrupted run's, the expansion's reference radii r0 of
+        // r = r0 (1 + eps(t)) above all. Built from this time's grown radii, the chamber would
+        // grow again from them, and the restart fail within its first steps.
+        const auto bedFile = theCase.time(core::Case::timeName(0.0)) / "particles";
+        if (std::filesystem::exists(bedFile)) {
+            auto bed = io::readParticles(bedFile, settings.particleMaterials.size());
+            if (bed.size() != particles.size() || bed.chamber != particles.chamber || bed.material != particles.material)
+                throw core::InputError({bedFile.string(), 0}, "", "the bed at time 0 (" + std::to_string(bed.size()) + " particles) is not the one of "
+                                                                      + particleFile.string() + " (" + std::to_string(particles.size())
+                                                                      + "), particle by particle in chamber and material: a restart continues the run "
+                                                                        "that started from it");
+            particles = std::move(bed);
+            inputs.push_back(bedFile);
+        } else if (settings.actuation.mode == coupling::ActuationMode::expansion) {
+            throw core::InputError({bedFile.string(), 0}, "", "missing: a restart of an expansion run needs the bed at time 0, whose radii the "
+                                                                  "particles grow from (constant/actuationProperties expansion)");
+        }
+    }
     if (settings.object) inputs.push_back(theCase.constant("objectProperties"));
     if (start.value > 0) {
         for (const char* f : {"fem.state", "dem.state", "solverState"}) inputs.push_back(theCase.time(start.name) / f);

@@ -112,6 +112,8 @@ TimeLoop::Outcome TimeLoop::run()
                      case_.latestTime() ? case_.latestTime()->name.c_str() : "none");
         return Outcome::failed;
     }
+    // A window that ended on the run's last cycle, at maxHoldTime, is not looked at in the loop.
+    if (hold_ && held_ && held_->inEquilibrium(equilibrium.tolerance)) heldToEquilibrium_ = true;
     closeKineticWindow();   // the checks since the last window's end: the latest motion
     history_.record(solver_);
     history_.write();

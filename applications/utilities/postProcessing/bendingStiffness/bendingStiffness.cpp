@@ -233,13 +233,19 @@ void writePadObject(const fs::path& file, const PadPose& pose, const Eigen::Vect
     object.writeFile(file, "objectProperties");
 }
 
-// Copies system/, constant/ and the start time directory into the probe case and sets its
-// dictionaries (through the dictionary writer, as setDict does).
+// Copies system/, constant/, the bed at time 0 (0/particles: a restart builds the solver from it,
+// and an expansion finger's particles grow from its radii) and the start time directory into the
+// probe case and sets its dictionaries (through the dictionary writer, as setDict does).
 void prepareProbe(const core::Case& theCase, const fs::path& probe, const core::TimeDirectory& start, const Eigen::Vector3d& force,
                   const ProbeSettings& s, const std::optional<PadPose>& pad)
 {
     fs::create_directories(probe);
     for (const char* dir : {"system", "constant"}) fs::copy(theCase.root() / dir, probe / dir, fs::copy_options::recursive);
+    const std::string zero = core::Case::timeName(0.0);
+    if (fs::exists(theCase.time(zero) / "particles")) {
+        fs::create_directories(probe / zero);
+        fs::copy_file(theCase.time(zero) / "particles", probe / zero / "particles");
+    }
     fs::copy(theCase.time(start.name), probe / start.name, fs::copy_options::recursive);
 
     const core::Case probeCase(probe);

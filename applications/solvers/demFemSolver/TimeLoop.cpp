@@ -59,20 +59,19 @@ TimeLoop::Outcome TimeLoop::run()
             if (writeNow || progressNow || solver_.cycles() % 200 == 0) {
                 const auto d = solver_.diagnostics();
                 solver_.checkHealth(d);
-                if (reached(endTime_)) {
+                // Only the checks every 200 cycles: those at progress lines come at wall-clock times
+                // and would make the counts and means depend on the machine's speed. A negative
+                // product (a reversal at the step limit, which the count reports) adds none to the mean.
+                if (reached(endTime_) && solver_.cycles() % 200 == 0) {
                     ++ringing_.checks;
                     if (d.femKinetic < 0) ++ringing_.negativeKinetic;
-                    // Only the checks every 200 cycles: those at progress lines come at wall-clock
-                    // times and would make the means depend on the machine's speed. A negative
-                    // product (a reversal at the step limit, which the count above reports) adds none.
-                    if (solver_.cycles() % 200 == 0) {
-                        windowKineticSum_ += std::max(0.0, d.femKinetic);
-                        ++windowChecks_;
-                    }
+                    windowKineticSum_ += std::max(0.0, d.femKinetic);
+                    ++windowChecks_;
                 }
-                // Windows of whole kWindowCycles intervals (the residuals average over one or
-                // two), and the hold decided only there: progress lines come at wall-clock
-                // times, and a restarted run must end where the uninterrupted one does.
+                // Windows of whole kWindowCycles intervals of the run's cycle count (the residuals
+                // average over one or two), and the hold decided only there: progress lines come at
+                // wall-clock times. (A restart's means begin at the restored state: the marks are
+                // not saved, so a restart during the hold may end it at another window.)
                 if (solver_.cycles() % kWindowCycles == 0) {
                     solver_.markEquilibriumWindow();
                     if (reached(endTime_)) held_ = d;

@@ -45,10 +45,11 @@ public:
     // The residuals that ended the hold (the last window end after endTime), if any.
     [[nodiscard]] const std::optional<coupling::Diagnostics>& held() const { return held_; }
     [[nodiscard]] const Deepest& deepest() const { return deepest_; }
-    // Health checks after endTime, and those of them at which the membrane's kinetic energy (the
-    // product of its half-step velocities, ExplicitSolver) was negative: its motion then reverses
-    // from one step to the next, a mode at the stability limit ringing, which no damping of the
-    // hold removes while something (the particles' stiff contacts) keeps feeding it.
+    // Health checks after endTime (those every 200 cycles), and those of them at which the
+    // membrane's kinetic energy (the product of its half-step velocities, ExplicitSolver) was
+    // negative: its motion then reverses from one step to the next, a mode at the stability limit
+    // ringing, which no damping of the hold removes while something (the particles' stiff
+    // contacts) keeps feeding it.
     // Also the membrane's mean kinetic energy over the first and the latest equilibrium window
     // after endTime (the latest: the checks since the last window's end, at the run's end):
     // under the held load the damping takes it away, so one that has not fallen from the first

@@ -3,7 +3,7 @@
 // Description
 //     The second stage of the paper's Sec. 2.1: from an actuated time directory <t> (default the
 //     latest), prepares a probe case postProcessing/bendingStiffness/<t>/probe/ (a copy of the
-//     case's system/, constant/ and <t>/), adds a tip load to its constant/actuationProperties
+//     case's system/, constant/, 0/particles and <t>/), adds a tip load to its constant/actuationProperties
 //     (tipLoad { force; startTime <t>; rampTime; }) or, with `probe object`, a pad pressed against
 //     the tip (constant/objectProperties, below), sets its controlDict to start at <t> and
 //     end after the ramp and a hold, and runs demFemSolver there (log: probe/log.demFemSolver).

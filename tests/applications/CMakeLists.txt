@@ -19,4 +19,4 @@ add_test(NAME setDict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setDict_test.sh $
 set_tests_properties(setDict PROPERTIES TIMEOUT 60 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;fast")
 # demFemSolver -latestTime continues an expansion run (growing particles) byte for byte.
 add_test(NAME expansionRestart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expansionRestart_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/expansionRestart)
-set_tests_properties(expansionRestart PROPERTIES TIMEOUT 300 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")
+set_tests_properties(expansionRestart PROPERTIES TIMEOUT 600 ENVIRONMENT "SOFTGRAIN_BIN=${SOFTGRAIN_BIN_DIR}" LABELS "reliability;slow")

@@ -9,7 +9,7 @@
 project="$1" work="$2"
 . "$(dirname "$0")/defaultCaseCopy.sh" expansionRestart expansion/dualChamber
 SOFTGRAIN_TEST=1 ./Allrun > log.Allrun 2>&1 || { tail -20 log.Allrun; fail "the shortened expansion tutorial failed"; }
-times=$(ls -d 0.* | sort -g)
+times=$(ls -d 0.[0-9]* | sort -g)
 first=$(echo "$times" | head -1) last=$(echo "$times" | tail -1)
 [ "$first" != "$last" ] || fail "the shortened run wrote one time directory only ($first)"
 mkdir straight

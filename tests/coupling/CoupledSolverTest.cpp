@@ -387,8 +387,8 @@ void restartFromFilesContinuesBitForBit(double selectiveMassScaling)
 
 TEST(CoupledSolver, RestartFromFilesContinuesBitForBit) { restartFromFilesContinuesBitForBit(1); }
 
-// The same with the default's selective mass scaling (reciprocal, x7, 8 passes): the membrane's
-// momenta and the step's sums its window residual needs are part of the state.
+// The same with the default's selective mass scaling (reciprocal, x7, 8 passes), whose momenta
+// travel in the membrane's state.
 TEST(CoupledSolver, RestartWithSelectiveMassContinuesBitForBit) { restartFromFilesContinuesBitForBit(7); }
 
 } // namespace

@@ -70,11 +70,20 @@ std::unique_ptr<coupling::CoupledSolver> startSolver(const core::Case& theCase, 
         const auto bedFile = theCase.time(core::Case::timeName(0.0)) / "particles";
         if (std::filesystem::exists(bedFile)) {
             auto bed = io::readParticles(bedFile, settings.particleMaterials.size());
-            if (bed.size() != particles.size() || bed.chamber != particles.chamber || bed.material != particles.material)
-                throw core::InputError({bedFile.string(), 0}, "", "the bed at time 0 (" + std::to_string(bed.size()) + " particles) is not the one of "
-                                                                      + particleFile.string() + " (" + std::to_string(particles.size())
-                                                                      + "), particle by particle in chamber and material: a restart continues the run "
-                                                                        "that started from it");
+            // The same particles: chamber, material and, where nothing grows them, radius.
+            const bool expansion = settings.actuation.mode == coupling::ActuationMode::expansion;
+            const auto differs = [&](std::size_t i) {
+                return bed.chamber[i] != particles.chamber[i] || bed.material[i] != particles.material[i]
+                       || ((!expansion || bed.chamber[i] != settings.actuation.chamber) && bed.radius[i] != particles.radius[i]);
+            };
+            std::size_t first = 0;
+            while (first < bed.size() && first < particles.size() && !differs(first)) ++first;
+            if (bed.size() != particles.size() || first < bed.size())
+                throw core::InputError({bedFile.string(), 0}, "", bed.size() != particles.size()
+                                           ? "the bed at time 0 has " + std::to_string(bed.size()) + " particles, " + particleFile.string() + " "
+                                                 + std::to_string(particles.size()) + ": a restart continues the run that started from this bed"
+                                           : "particle " + std::to_string(first) + " differs from " + particleFile.string()
+                                                 + "'s in chamber, material or (not grown) radius: a restart continues the run that started from this bed");
             particles = std::move(bed);
             inputs.push_back(bedFile);
         } else if (settings.actuation.mode == coupling::ActuationMode::expansion) {

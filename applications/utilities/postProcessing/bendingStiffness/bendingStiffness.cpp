@@ -242,7 +242,7 @@ void prepareProbe(const core::Case& theCase, const fs::path& probe, const core::
     fs::create_directories(probe);
     for (const char* dir : {"system", "constant"}) fs::copy(theCase.root() / dir, probe / dir, fs::copy_options::recursive);
     const std::string zero = core::Case::timeName(0.0);
-    if (fs::exists(theCase.time(zero) / "particles")) {
+    if (start.name != zero && fs::exists(theCase.time(zero) / "particles")) {   // (a probe from time 0 copies it below)
         fs::create_directories(probe / zero);
         fs::copy_file(theCase.time(zero) / "particles", probe / zero / "particles");
     }
